@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.20)
+project(DropLab LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  # Physics tests run the paper's cases: an unoptimised build would not fit the CI budget.
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+# No -march=native and no fused multiply-add contraction: results must be the same bytes on
+# every machine of this kind, not just on one thread count.
+add_compile_options(-Wall -Wextra -ffp-contract=off)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(tomlplusplus REQUIRED)
+
+add_subdirectory(engine)
+#add_subdirectory(app)
+
+option(DROPLAB_TESTS "Build tests" ON)
+if(DROPLAB_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  #add_subdirectory(tests)
+endif()
+
+option(DROPLAB_BENCH "Build benchmarks" ON)
+if(DROPLAB_BENCH)
+  find_package(benchmark REQUIRED)
+  #add_subdirectory(bench)
+endif()

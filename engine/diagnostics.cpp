@@ -1,0 +1,204 @@
+#include "diagnostics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace droplab {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// First height at which cbar crosses 0.5 going up the vertical line at x, interpolated.
+double LevelAt(const Solver& s, double x) {
+  const Params& p = s.params();
+  const double step = 0.25 * p.dx;
+  const double y_lo = p.domain_min.y() + 0.5 * p.dx, y_hi = p.domain_max.y() - 0.5 * p.dx;
+  double y_prev = y_lo, c_prev = SampleColour(s, Vec2(x, y_lo));
+  for (double y = y_lo + step; y <= y_hi + 1e-12 * step; y += step) {
+    const double c = SampleColour(s, Vec2(x, y));
+    if (std::isfinite(c) && std::isfinite(c_prev) && (c - 0.5) * (c_prev - 0.5) <= 0 &&
+        c != c_prev)
+      return y_prev + (0.5 - c_prev) / (c - c_prev) * (y - y_prev);
+    y_prev = y;
+    c_prev = c;
+  }
+  return kNaN;
+}
+
+struct Extent {
+  double lo = kNaN, hi = kNaN;
+};
+
+// The longest run of cbar >= 0.5 along the horizontal line at y, ends interpolated.
+Extent MainExtentAt(const Solver& s, double y) {
+  const Params& p = s.params();
+  const double step = 0.25 * p.dx;
+  const double x_lo = p.domain_min.x() + 0.5 * p.dx, x_hi = p.domain_max.x() - 0.5 * p.dx;
+  Extent best, run;
+  double x_prev = x_lo, c_prev = SampleColour(s, Vec2(x_lo, y));
+  bool inside = c_prev >= 0.5;
+  if (inside) run.lo = x_lo;
+  const auto close_run = [&](double end) {
+    run.hi = end;
+    if (!std::isfinite(best.lo) || run.hi - run.lo > best.hi - best.lo) best = run;
+  };
+  for (double x = x_lo + step; x <= x_hi + 1e-12 * step; x += step) {
+    const double c = SampleColour(s, Vec2(x, y));
+    if (!std::isfinite(c)) continue;
+    const bool now = c >= 0.5;
+    if (now != inside) {
+      const double xc = x_prev + (0.5 - c_prev) / (c - c_prev) * (x - x_prev);
+      if (now) run.lo = xc;
+      else close_run(xc);
+      inside = now;
+    }
+    x_prev = x;
+    c_prev = c;
+  }
+  if (inside) close_run(x_hi);
+  return best;
+}
+
+double AngleWithBottom(const Circle& c, double y_wall) {
+  if (!std::isfinite(c.radius)) return kNaN;
+  const double arg = std::clamp(-(c.centre.y() - y_wall) / c.radius, -1.0, 1.0);
+  return std::acos(arg) * 180.0 / std::numbers::pi;
+}
+
+}  // namespace
+
+double Diagnostics::Get(const std::string& name) const {
+  for (size_t k = 0; k < names.size(); ++k)
+    if (names[k] == name) return values[k];
+  return kNaN;
+}
+
+double SampleColour(const Solver& solver, const Vec2& p) {
+  const State& s = solver.state();
+  const CubicSpline2D& kernel = solver.kernel();
+  double num = 0, den = 0;
+  solver.grid().ForEachNear(s.pos, p, [&](int j, const Vec2&, double r2) {
+    if (s.is_wall(j)) return;
+    const double w = s.volume[j] * kernel.W(std::sqrt(r2));
+    num += w * s.cbar[j];
+    den += w;
+  });
+  return den > 0 ? num / den : kNaN;
+}
+
+std::vector<Vec2> InterfacePoints(const Solver& solver, const Vec2& lo, const Vec2& hi,
+                                  double step) {
+  const int nx = static_cast<int>(std::floor((hi.x() - lo.x()) / step)) + 1;
+  const int ny = static_cast<int>(std::floor((hi.y() - lo.y()) / step)) + 1;
+  std::vector<double> c(static_cast<size_t>(nx) * ny);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) c[j * nx + i] = SampleColour(solver, lo + step * Vec2(i, j));
+  std::vector<Vec2> pts;
+  const auto edge = [&](int a, int b, const Vec2& pa, const Vec2& pb) {
+    const double ca = c[a], cb = c[b];
+    if (!std::isfinite(ca) || !std::isfinite(cb) || (ca - 0.5) * (cb - 0.5) > 0 || ca == cb)
+      return;
+    pts.push_back(pa + (0.5 - ca) / (cb - ca) * (pb - pa));
+  };
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const Vec2 p = lo + step * Vec2(i, j);
+      if (i + 1 < nx) edge(j * nx + i, j * nx + i + 1, p, p + Vec2(step, 0));
+      if (j + 1 < ny) edge(j * nx + i, (j + 1) * nx + i, p, p + Vec2(0, step));
+    }
+  }
+  return pts;
+}
+
+Circle FitCircle(const std::vector<Vec2>& pts) {
+  if (pts.size() < 3) return {Vec2::Zero(), kNaN};
+  // Centred coordinates keep the normal equations well conditioned at micrometre scales.
+  Vec2 mean = Vec2::Zero();
+  for (const Vec2& q : pts) mean += q;
+  mean /= static_cast<double>(pts.size());
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  for (const Vec2& q : pts) {
+    const Vec2 d = q - mean;
+    const Eigen::Vector3d row(d.x(), d.y(), 1.0);
+    const double rhs = d.squaredNorm();
+    A += row * row.transpose();
+    b += rhs * row;
+  }
+  const Eigen::Vector3d sol = A.ldlt().solve(b);
+  const Vec2 centre(0.5 * sol[0], 0.5 * sol[1]);
+  const double r2 = sol[2] + centre.squaredNorm();
+  if (!(r2 > 0)) return {Vec2::Zero(), kNaN};
+  return {centre + mean, std::sqrt(r2)};
+}
+
+std::vector<std::string> DiagnosticNames(const Params& p) {
+  std::vector<std::string> names;
+  if (p.diagnostics == DiagnosticsKind::kMeniscus)
+    names = {"rise_left", "rise_right", "level_centre"};
+  if (p.diagnostics == DiagnosticsKind::kDrop)
+    names = {"contact_length", "angle_left", "angle_right", "height", "centroid_x", "centroid_y"};
+  for (const char* n : {"kinetic_energy", "max_speed", "max_density_error"}) names.push_back(n);
+  return names;
+}
+
+Diagnostics Measure(const Solver& solver) {
+  const Params& p = solver.params();
+  const State& s = solver.state();
+  const double dx = p.dx;
+  Diagnostics d;
+  d.names = DiagnosticNames(p);
+  const auto to_wall = [](double first, double second) { return first + 0.5 * (first - second); };
+
+  if (p.diagnostics == DiagnosticsKind::kMeniscus) {
+    const double xl = p.domain_min.x(), xr = p.domain_max.x();
+    const double left = to_wall(LevelAt(solver, xl + 0.5 * dx), LevelAt(solver, xl + 1.5 * dx));
+    const double right = to_wall(LevelAt(solver, xr - 0.5 * dx), LevelAt(solver, xr - 1.5 * dx));
+    const double centre = LevelAt(solver, 0.5 * (xl + xr));
+    d.values = {left - p.meniscus_level, right - p.meniscus_level, centre - p.meniscus_level};
+  }
+  if (p.diagnostics == DiagnosticsKind::kDrop) {
+    const double yw = p.domain_min.y();
+    const Extent e1 = MainExtentAt(solver, yw + 0.5 * dx);
+    const Extent e2 = MainExtentAt(solver, yw + 1.5 * dx);
+    const double length = to_wall(e1.hi, e2.hi) - to_wall(e1.lo, e2.lo);
+    Vec2 centroid = Vec2::Zero();
+    int count = 0;
+    for (int i = 0; i < s.n_fluid; ++i) {
+      if (s.phase[i] != p.main_phase) continue;
+      centroid += s.pos[i];
+      ++count;
+    }
+    centroid /= std::max(count, 1);
+    const std::vector<Vec2> pts =
+        InterfacePoints(solver, p.domain_min, p.domain_max, 0.5 * dx);
+    std::vector<Vec2> left, right;
+    double top = kNaN;
+    const double clear = yw + 2.0 * p.h();
+    for (const Vec2& q : pts) {
+      if (!(q.y() <= top)) top = q.y();
+      if (q.y() < clear) continue;
+      (q.x() < centroid.x() ? left : right).push_back(q);
+    }
+    d.values = {length,
+                AngleWithBottom(FitCircle(left), yw),
+                AngleWithBottom(FitCircle(right), yw),
+                top - yw,
+                centroid.x(),
+                centroid.y()};
+  }
+
+  double ke = 0, v_max = 0, err_max = 0;
+  for (int i = 0; i < s.n_fluid; ++i) {
+    const double v2 = s.vel[i].squaredNorm();
+    ke += 0.5 * s.mass[i] * v2;
+    v_max = std::max(v_max, v2);
+    err_max = std::max(err_max, std::abs(s.rho[i] / p.phases[s.phase[i]].rest_density - 1.0));
+  }
+  d.values.insert(d.values.end(), {ke, std::sqrt(v_max), err_max});
+  return d;
+}
+
+}  // namespace droplab

@@ -1,0 +1,44 @@
+#pragma once
+// Measurements of the interface (METHOD.md section 7), taken on the 0.5 level of the smoothed
+// colour cbar, Shepard-interpolated from the fluid particles.
+// Meniscus (tank): rise_left, rise_right, level_centre, relative to Params::meniscus_level. The
+//   level is found along the first and second fluid layers at each wall and extrapolated
+//   linearly to the wall plane, where the analytic answer is stated (on the first layer alone
+//   the 30 degree meniscus would read about 5 % low).
+// Drop (resting on the bottom wall): contact_length from the main phase's extent along the first
+//   two fluid layers, extrapolated to the wall the same way; angle_left, angle_right from circles
+//   fitted to the interface points more than 2h above the wall on each side of the centroid;
+//   height of the highest interface point; centroid_x, centroid_y of the main phase.
+// Every case: kinetic_energy (J per metre of depth), max_speed, max_density_error.
+// A quantity that cannot be measured (no interface crossing found) is NaN.
+#include <string>
+#include <vector>
+
+#include "solver.h"
+
+namespace droplab {
+
+struct Diagnostics {
+  std::vector<std::string> names;
+  std::vector<double> values;
+  double Get(const std::string& name) const;  // NaN when absent
+};
+
+std::vector<std::string> DiagnosticNames(const Params& params);
+Diagnostics Measure(const Solver& solver);
+
+// Shepard interpolation of cbar at p from the fluid particles; NaN where no fluid is near.
+double SampleColour(const Solver& solver, const Vec2& p);
+
+// Points where the 0.5 level of cbar crosses the edges of a grid of spacing `step` over the box.
+std::vector<Vec2> InterfacePoints(const Solver& solver, const Vec2& lo, const Vec2& hi,
+                                  double step);
+
+struct Circle {
+  Vec2 centre;
+  double radius;
+};
+// Algebraic least-squares circle (Kasa 1976); radius NaN for fewer than three points.
+Circle FitCircle(const std::vector<Vec2>& points);
+
+}  // namespace droplab

@@ -1,0 +1,44 @@
+#pragma once
+// Cubic B-spline kernel in 2D (Monaghan & Lattanzio 1985), support radius 2h.
+//   W(q) = s (1 - 1.5 q^2 + 0.75 q^3)  for 0 <= q < 1
+//        = s 0.25 (2 - q)^3            for 1 <= q < 2,   q = r / h,  s = 10 / (7 pi h^2)
+// The gradient with respect to x_i is grad_i W_ij = dW/dr * x_ij / r.
+#include <cmath>
+#include <numbers>
+
+namespace droplab {
+
+class CubicSpline2D {
+ public:
+  explicit CubicSpline2D(double h)
+      : h_(h), inv_h_(1.0 / h), norm_(10.0 / (7.0 * std::numbers::pi * h * h)) {}
+
+  double h() const { return h_; }
+  double support() const { return 2.0 * h_; }
+
+  double W(double r) const {
+    const double q = r * inv_h_;
+    if (q < 1.0) return norm_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    if (q < 2.0) {
+      const double t = 2.0 - q;
+      return norm_ * 0.25 * t * t * t;
+    }
+    return 0.0;
+  }
+
+  // dW/dr; negative inside the support, zero at r = 0 and beyond 2h.
+  double dWdr(double r) const {
+    const double q = r * inv_h_;
+    if (q < 1.0) return norm_ * inv_h_ * (-3.0 * q + 2.25 * q * q);
+    if (q < 2.0) {
+      const double t = 2.0 - q;
+      return -norm_ * inv_h_ * 0.75 * t * t;
+    }
+    return 0.0;
+  }
+
+ private:
+  double h_, inv_h_, norm_;
+};
+
+}  // namespace droplab

@@ -1,0 +1,29 @@
+#pragma once
+// Equation of state, continuity and momentum for the fluid particles (METHOD.md section 1).
+//   P = B ((rho / rho0)^7 - 1), one B for every phase
+//   d rho_i / dt = m_i sum_j v_ij . grad_i W_ij                   (Ott & Schnetter 2003)
+//   dv_i / dt = - sum_j m_j ((P_i + P_j) / (rho_i rho_j) + f_ij^4 R_ij) grad_i W_ij
+//               + sum_j m_j (mu_i + mu_j) / (rho_i rho_j) (x_ij . grad_i W_ij) / (r^2 + eta^2) v_ij
+//               + a_s,i + g - damping v_i
+// The viscous term is Morris, Fox & Zhu 1997 with eta^2 = 0.01 h^2; the artificial stress is
+// Monaghan 2000 with f_ij = W_ij / W(dx), R_i = 0.2 |P_i| / rho_i^2 for either sign of pressure.
+// Wall neighbours enter with the extrapolated pressure and no-slip velocity of wall_boundary.h,
+// their volume dx^2, and their real (zero) velocity in the continuity equation.
+// Density is advanced like position, with the half-step velocities (see solver.h): kicking it
+// together with velocity would integrate the acoustic pair (v, rho) by forward Euler, which
+// grows without bound.
+#include "kernel.h"
+#include "neighbours.h"
+#include "params.h"
+#include "state.h"
+
+namespace droplab {
+
+// d rho / dt from the current positions and velocities; walls enter with zero velocity.
+void Continuity(const PairList& pairs, State& state);
+void EquationOfState(const Params& params, State& state);
+// `damping` is the drag rate in force now (0 when off).
+void Momentum(const Params& params, const CubicSpline2D& kernel, const PairList& pairs,
+              double damping, State& state);
+
+}  // namespace droplab

@@ -1,0 +1,122 @@
+#include "neighbours.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+namespace droplab {
+
+CellGrid::CellGrid(const Params& p, double support)
+    : periodic_(p.periodic), support_(support), support2_(support * support) {
+  Vec2 lo = p.domain_min, hi = p.domain_max;
+  const double margin = 4.0 * support;
+  const auto grow = [&](int side, double& bound, double sign) {
+    const WallSpec& w = p.walls[side];
+    bound += sign * (w.present ? w.layers * p.dx : margin);
+  };
+  if (!periodic_[0]) {
+    grow(kLeft, lo.x(), -1);
+    grow(kRight, hi.x(), +1);
+  }
+  if (!periodic_[1]) {
+    grow(kBottom, lo.y(), -1);
+    grow(kTop, hi.y(), +1);
+  }
+  origin_ = lo;
+  period_ = p.domain_max - p.domain_min;
+  const Vec2 size = hi - lo;
+  nx_ = std::max(1, static_cast<int>(std::floor(size.x() / support)));
+  ny_ = std::max(1, static_cast<int>(std::floor(size.y() / support)));
+  // Three distinct cells per periodic axis, or one neighbour cell would be visited twice.
+  assert(!periodic_[0] || nx_ >= 3);
+  assert(!periodic_[1] || ny_ >= 3);
+  cell_w_ = size.x() / nx_;
+  cell_h_ = size.y() / ny_;
+}
+
+int CellGrid::Wrap(int c, int n, bool periodic) const {
+  if (periodic) return (c % n + n) % n;
+  return (c < 0 || c >= n) ? -1 : c;
+}
+
+int CellGrid::CellX(double x) const {
+  double t = (x - origin_.x()) / cell_w_;
+  if (periodic_[0]) t -= nx_ * std::floor(t / nx_);
+  return std::clamp(static_cast<int>(std::floor(t)), 0, nx_ - 1);
+}
+
+int CellGrid::CellY(double y) const {
+  double t = (y - origin_.y()) / cell_h_;
+  if (periodic_[1]) t -= ny_ * std::floor(t / ny_);
+  return std::clamp(static_cast<int>(std::floor(t)), 0, ny_ - 1);
+}
+
+Vec2 CellGrid::Separation(const Vec2& a, const Vec2& b) const {
+  Vec2 d = a - b;
+  if (periodic_[0]) d.x() -= period_.x() * std::round(d.x() / period_.x());
+  if (periodic_[1]) d.y() -= period_.y() * std::round(d.y() / period_.y());
+  return d;
+}
+
+void CellGrid::Bin(const std::vector<Vec2>& pos) {
+  const int n = static_cast<int>(pos.size());
+  const int ncells = nx_ * ny_;
+  particle_cell_.resize(n);
+  cell_start_.assign(ncells + 1, 0);
+  for (int i = 0; i < n; ++i) {
+    particle_cell_[i] = CellY(pos[i].y()) * nx_ + CellX(pos[i].x());
+    ++cell_start_[particle_cell_[i] + 1];
+  }
+  for (int c = 0; c < ncells; ++c) cell_start_[c + 1] += cell_start_[c];
+  // Counting sort, stable in particle index.
+  cell_items_.resize(n);
+  std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (int i = 0; i < n; ++i) cell_items_[fill[particle_cell_[i]]++] = i;
+}
+
+void CellGrid::BuildPairs(const State& s, const CubicSpline2D& kernel, PairList& pairs) const {
+  const int n = s.size();
+  pairs.offset.resize(n + 1);
+  pairs.offset[0] = 0;
+  std::vector<int> count(n);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    int c = 0;
+    ForEachNear(s.pos, s.pos[i], [&](int j, const Vec2&, double) { c += (j != i); });
+    count[i] = c;
+  }
+  for (int i = 0; i < n; ++i) pairs.offset[i + 1] = pairs.offset[i] + count[i];
+  const int total = pairs.offset[n];
+  pairs.j.resize(total);
+  pairs.w.resize(total);
+  pairs.grad.resize(total);
+  pairs.xij.resize(total);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    int k = pairs.offset[i];
+    ForEachNear(s.pos, s.pos[i], [&](int j, const Vec2& d, double r2) {
+      if (j == i) return;
+      const double r = std::sqrt(r2);
+      pairs.j[k] = j;
+      pairs.w[k] = kernel.W(r);
+      pairs.grad[k] = r > 0 ? Vec2(d * (kernel.dWdr(r) / r)) : Vec2::Zero();
+      pairs.xij[k] = d;
+      ++k;
+    });
+  }
+}
+
+int CellGrid::NearestFluid(const State& s, const Vec2& p) const {
+  int best = -1;
+  double best_r2 = 0;
+  ForEachNear(s.pos, p, [&](int j, const Vec2&, double r2) {
+    if (s.is_wall(j)) return;
+    if (best < 0 || r2 < best_r2) {
+      best = j;
+      best_r2 = r2;
+    }
+  });
+  return best;
+}
+
+}  // namespace droplab

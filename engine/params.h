@@ -1,0 +1,83 @@
+#pragma once
+// What is fixed for a run (the case), as opposed to State, which evolves. Filled and validated by
+// the case loader (app/); the engine only asserts what the loader guarantees. SI units throughout.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "vec.h"
+
+namespace droplab {
+
+struct Phase {
+  std::string name;
+  double rest_density = 0;  // kg/m^3
+  double viscosity = 0;     // dynamic, Pa s
+};
+
+enum Side { kLeft = 0, kRight = 1, kBottom = 2, kTop = 3 };
+inline constexpr std::array<const char*, 4> kSideNames = {"left", "right", "bottom", "top"};
+
+struct WallSpec {
+  bool present = false;
+  int layers = 0;                  // rows of dummy particles, each dx thick
+  double contact_angle_deg = 90;   // static angle through the main phase
+};
+
+enum class Shape { kRectangle, kCircle, kEllipse };
+
+// A region of the initial lattice given to one phase; later regions override earlier ones.
+struct FillRegion {
+  Shape shape = Shape::kRectangle;
+  int phase = 0;
+  Vec2 min = Vec2::Zero(), max = Vec2::Zero();  // rectangle
+  Vec2 centre = Vec2::Zero();                   // circle, ellipse
+  Vec2 radii = Vec2::Zero();                    // circle: both equal
+  bool Contains(const Vec2& p) const;
+};
+
+// At `time`, give every particle of `phase` the velocity V_x = D y (l - y), y measured from the
+// bottom of the domain, with peak `peak_speed` at y = l / 2 (the paper's shear flow, eq. 22).
+struct ShearEvent {
+  double time = 0;
+  int phase = 0;
+  double peak_speed = 0;  // m/s
+  double height = 0;      // l, m
+};
+
+enum class DiagnosticsKind { kNone, kMeniscus, kDrop };
+
+struct Params {
+  Vec2 domain_min = Vec2::Zero(), domain_max = Vec2::Zero();  // the fluid box, walls outside it
+  std::array<bool, 2> periodic = {false, false};
+  std::array<WallSpec, 4> walls;
+
+  std::vector<Phase> phases;
+  int main_phase = 0;  // colour 1; every other phase has colour 0
+  double sigma = 0;    // interfacial tension, N/m
+
+  double dx = 0;  // initial lattice spacing, m
+  double h_over_dx = 1.5;
+
+  double sound_speed = 0;  // c0, m/s; the loader derives it when the case leaves it out
+  Vec2 gravity = Vec2::Zero();
+  double damping_rate = 0;   // 1/s; a drag -rate * v that speeds the approach to equilibrium
+  double damping_until = 0;  // s; damping acts while t < damping_until
+
+  double t_end = 0;
+  double output_interval = 0;
+  std::vector<FillRegion> fills;
+  std::vector<ShearEvent> events;
+
+  DiagnosticsKind diagnostics = DiagnosticsKind::kNone;
+  double meniscus_level = 0;        // initial interface height for the meniscus diagnostics, m
+  double equilibrium_fraction = 0.2;  // the last part of the run averaged as "equilibrium"
+
+  double h() const { return h_over_dx * dx; }
+  // One Tait stiffness for all phases, the stiffest, so pressure is continuous at the interface.
+  double TaitB() const;
+  double MeanRestDensity() const;
+  double MinRestDensity() const;
+};
+
+}  // namespace droplab

@@ -1,0 +1,37 @@
+#include "reference.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace droplab {
+
+Diagnostics ReferenceAnswers(const Params& p, int n_main) {
+  constexpr double kPi = std::numbers::pi;
+  Diagnostics d;
+  if (p.diagnostics == DiagnosticsKind::kMeniscus) {
+    const double th = p.walls[kLeft].contact_angle_deg * kPi / 180.0;
+    const double W = p.domain_max.x() - p.domain_min.x();
+    const double c = std::cos(th), s = std::sin(th);
+    const double sign = c > 0 ? 1.0 : (c < 0 ? -1.0 : 0.0);
+    double rise = 0, centre = 0;
+    if (sign != 0) {
+      const double R = W / (2 * std::abs(c));
+      const double seg = R * R * (std::abs(kPi / 2 - th) - std::abs(c) * s);
+      rise = sign * seg / W;
+      centre = rise - sign * R * (1 - s);
+    }
+    d.names = {"rise_left", "rise_right", "level_centre"};
+    d.values = {rise, rise, centre};
+  }
+  if (p.diagnostics == DiagnosticsKind::kDrop) {
+    const double deg = p.walls[kBottom].contact_angle_deg;
+    const double th = deg * kPi / 180.0;
+    const double area = n_main * p.dx * p.dx;
+    const double R = std::sqrt(area / (th - std::sin(th) * std::cos(th)));
+    d.names = {"contact_length", "angle_left", "angle_right", "height"};
+    d.values = {2 * R * std::sin(th), deg, deg, R * (1 - std::cos(th))};
+  }
+  return d;
+}
+
+}  // namespace droplab

@@ -1,0 +1,16 @@
+#pragma once
+// Analytic equilibrium answers at zero gravity (METHOD.md section 6), named as the diagnostics.
+// Meniscus between walls a width W apart, contact angle theta through the main phase (taken from
+// the left wall): R = W / (2 |cos theta|), A_seg = R^2 (|pi/2 - theta| - |cos theta| sin theta),
+// the level at the wall moves by sign(cos theta) A_seg / W and the centre by that minus
+// sign(cos theta) R (1 - sin theta).
+// Drop on the bottom wall with area A = N_main dx^2: A = R^2 (theta - sin theta cos theta),
+// contact_length = 2 R sin theta, height = R (1 - cos theta), both angles theta.
+#include "diagnostics.h"
+
+namespace droplab {
+
+// Names and values of the answers this case has (none for a case without diagnostics).
+Diagnostics ReferenceAnswers(const Params& params, int main_phase_particles);
+
+}  // namespace droplab

@@ -1,0 +1,30 @@
+#pragma once
+// A read-only copy of what a renderer or a file writer needs of the state: taking one costs a
+// copy of a few arrays, so the solver stops only for that long. Nothing here refers back to
+// the solver.
+#include <cstdint>
+#include <vector>
+
+#include "params.h"
+#include "solver.h"
+
+namespace droplab {
+
+struct Snapshot {
+  double time = 0;
+  std::int64_t step = 0;
+  int n_fluid = 0;
+  double dx = 0;
+  Vec2 domain_min = Vec2::Zero(), domain_max = Vec2::Zero();
+  std::vector<Vec2> pos, vel, normal, accel_surface;
+  std::vector<double> pressure, rho, cbar, curvature;
+  std::vector<int> phase;           // -1 for wall particles
+  std::vector<std::uint8_t> wall;   // 1 for wall particles
+  std::vector<std::uint8_t> reliable;
+
+  int size() const { return static_cast<int>(pos.size()); }
+};
+
+Snapshot TakeSnapshot(const Solver& solver);
+
+}  // namespace droplab

@@ -1,0 +1,168 @@
+#include "solver.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "momentum.h"
+#include "setup.h"
+#include "surface_tension.h"
+#include "wall_adhesion.h"
+#include "wall_boundary.h"
+
+namespace droplab {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+class StageTimer {
+ public:
+  explicit StageTimer(Profile& p) : profile_(p), t0_(Clock::now()) {}
+  void Lap(Stage s) {
+    const auto t = Clock::now();
+    profile_.seconds[s] += std::chrono::duration<double>(t - t0_).count();
+    t0_ = t;
+  }
+
+ private:
+  Profile& profile_;
+  Clock::time_point t0_;
+};
+
+std::string Where(const State& s) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "at t = %.6g s, step %lld", s.time,
+                static_cast<long long>(s.step));
+  return buf;
+}
+
+}  // namespace
+
+double Profile::Total() const {
+  double t = 0;
+  for (double x : seconds) t += x;
+  return t;
+}
+
+Solver::Solver(Params params) : Solver(params, BuildInitialState(params)) {}
+
+Solver::Solver(Params params, State initial)
+    : params_(std::move(params)),
+      kernel_(params_.h()),
+      grid_(params_, kernel_.support()),
+      state_(std::move(initial)),
+      event_done_(params_.events.size(), false) {
+  for (size_t e = 0; e < params_.events.size(); ++e)
+    event_done_[e] = params_.events[e].time < state_.time;
+  Evaluate(0.0);
+  limits_ = ComputeStepLimits(params_, state_);
+}
+
+void Solver::SetContactAngle(int side, double degrees) {
+  params_.walls[side].contact_angle_deg = degrees;
+  AssignWallAngles(params_, state_);
+}
+
+void Solver::Evaluate(double dt) {
+  State& s = state_;
+  StageTimer timer(profile_);
+  grid_.Bin(s.pos);
+  grid_.BuildPairs(s, kernel_, pairs_);
+  timer.Lap(kStageNeighbours);
+  Continuity(pairs_, s);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < s.n_fluid; ++i) s.rho[i] += dt * s.drho[i];
+  EquationOfState(params_, s);
+  AssignWallColour(grid_, s);
+  ExtrapolateWalls(params_, pairs_, s);
+  timer.Lap(kStageWalls);
+  SmoothColour(kernel_, pairs_, s);
+  timer.Lap(kStageColour);
+  ColourNormals(params_, pairs_, s);
+  timer.Lap(kStageNormals);
+  ApplyContactAngle(pairs_, s, contact_scratch_);
+  timer.Lap(kStageAdhesion);
+  Curvature(pairs_, s);
+  timer.Lap(kStageCurvature);
+  SurfaceForce(params_, s);
+  const double damping = s.time < params_.damping_until ? params_.damping_rate : 0.0;
+  Momentum(params_, kernel_, pairs_, damping, s);
+  timer.Lap(kStageForces);
+}
+
+std::optional<std::string> Solver::Step(double stop) {
+  State& s = state_;
+  limits_ = ComputeStepLimits(params_, s);
+  double dt = limits_.Min();
+  for (size_t e = 0; e < params_.events.size(); ++e)
+    if (!event_done_[e]) stop = std::min(stop, params_.events[e].time);
+  if (s.time + dt > stop) dt = stop - s.time;
+  if (!(dt > 0)) return "time step is not positive " + Where(s);
+
+  StageTimer timer(profile_);
+  const int nf = s.n_fluid;
+  const Vec2 period = params_.domain_max - params_.domain_min;
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < nf; ++i) {
+    s.vel[i] += 0.5 * dt * s.accel[i];
+    s.pos[i] += dt * s.vel[i];
+    for (int a = 0; a < 2; ++a) {
+      if (!params_.periodic[a]) continue;
+      const double lo = params_.domain_min[a];
+      s.pos[i][a] -= period[a] * std::floor((s.pos[i][a] - lo) / period[a]);
+    }
+  }
+  // Land exactly on the stop time so outputs and events happen at the times asked for.
+  s.time = (s.time + dt >= stop) ? stop : s.time + dt;
+  ++s.step;
+  timer.Lap(kStageIntegrate);
+
+  Evaluate(dt);
+
+  StageTimer timer2(profile_);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < nf; ++i) s.vel[i] += 0.5 * dt * s.accel[i];
+  last_dt_ = dt;
+  ApplyDueEvents();
+  timer2.Lap(kStageIntegrate);
+  return Check();
+}
+
+void Solver::ApplyDueEvents() {
+  for (size_t e = 0; e < params_.events.size(); ++e) {
+    if (event_done_[e] || state_.time < params_.events[e].time) continue;
+    ApplyShearEvent(params_, params_.events[e], state_);
+    event_done_[e] = true;
+  }
+}
+
+std::optional<std::string> Solver::Check() const {
+  const State& s = state_;
+  const double half = 0.5 * params_.dx;
+  for (int i = 0; i < s.n_fluid; ++i) {
+    const Vec2& x = s.pos[i];
+    char buf[160];
+    if (!x.allFinite() || !s.vel[i].allFinite() || !std::isfinite(s.rho[i])) {
+      std::snprintf(buf, sizeof buf, "NaN in the state of particle %d", i);
+      return std::string(buf) + " " + Where(s);
+    }
+    const auto& w = params_.walls;
+    const bool in_wall = (w[kLeft].present && x.x() < params_.domain_min.x() - half) ||
+                         (w[kRight].present && x.x() > params_.domain_max.x() + half) ||
+                         (w[kBottom].present && x.y() < params_.domain_min.y() - half) ||
+                         (w[kTop].present && x.y() > params_.domain_max.y() + half);
+    if (in_wall) {
+      std::snprintf(buf, sizeof buf, "particle %d entered a wall at (%.6g, %.6g) m", i, x.x(),
+                    x.y());
+      return std::string(buf) + " " + Where(s);
+    }
+    const double err = std::abs(s.rho[i] / params_.phases[s.phase[i]].rest_density - 1.0);
+    if (err > kMaxDensityError) {
+      std::snprintf(buf, sizeof buf, "density error %.1f %% at particle %d", 100 * err, i);
+      return std::string(buf) + " " + Where(s);
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace droplab

@@ -1,0 +1,82 @@
+#pragma once
+// The solver: one case (Params, fixed) and its State (evolving), advanced by kick-drift-kick
+// leap-frog. Step() is the only place that decides the order of the stages:
+//   kick (v by dt/2) -> drift (x by dt) -> neighbours -> continuity (rho by dt, from the
+//   half-step velocities) -> equation of state -> wall colour -> wall pressure and velocity
+//   -> smoothed colour -> normals -> contact angle -> curvature -> surface force -> momentum
+//   -> kick (v by dt/2) -> events -> checks.
+// Each stage is timed into Profile. A step that produces NaN, a fluid particle inside a wall or
+// a density error over 10 % returns an error naming the time and step; the state is then the
+// state of that failed step and should not be stepped again.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kernel.h"
+#include "neighbours.h"
+#include "params.h"
+#include "state.h"
+#include "time_step.h"
+
+namespace droplab {
+
+enum Stage {
+  kStageNeighbours,
+  kStageWalls,
+  kStageColour,
+  kStageNormals,
+  kStageAdhesion,
+  kStageCurvature,
+  kStageForces,
+  kStageIntegrate,
+  kStageCount
+};
+inline constexpr std::array<const char*, kStageCount> kStageNames = {
+    "neighbours", "walls", "colour", "normals", "adhesion", "curvature", "forces", "integrate"};
+
+struct Profile {
+  std::array<double, kStageCount> seconds{};
+  double Total() const;
+};
+
+inline constexpr double kMaxDensityError = 0.10;
+
+class Solver {
+ public:
+  explicit Solver(Params params);
+  Solver(Params params, State initial);  // a restart
+
+  // Advances one step, never past `stop` (a time the caller wants to land on exactly).
+  // Returns an error message when the run blew up.
+  std::optional<std::string> Step(double stop);
+
+  const Params& params() const { return params_; }
+  const State& state() const { return state_; }
+  const CellGrid& grid() const { return grid_; }
+  const CubicSpline2D& kernel() const { return kernel_; }
+  const Profile& profile() const { return profile_; }
+  StepLimits limits() const { return limits_; }
+  double last_dt() const { return last_dt_; }
+
+  // Parameters that may change between steps without a reset.
+  void SetContactAngle(int side, double degrees);
+
+ private:
+  void Evaluate(double dt);  // advances density by dt, then all forces
+  void ApplyDueEvents();
+  std::optional<std::string> Check() const;
+
+  Params params_;
+  CubicSpline2D kernel_;
+  CellGrid grid_;
+  State state_;
+  PairList pairs_;
+  std::vector<int> contact_scratch_;
+  std::vector<bool> event_done_;
+  Profile profile_;
+  StepLimits limits_{};
+  double last_dt_ = 0;
+};
+
+}  // namespace droplab

@@ -1,0 +1,25 @@
+#pragma once
+// Continuum surface force (Brackbill, Kothe & Zemach 1992) with CSPM-corrected normal and
+// curvature, as in Qiang, Liu & Chen 2012 (METHOD.md section 2).
+//   cbar_i = sum_j V_j c_j W_ij                      (self term included; walls take part)
+//   n_i    = M_i^{-T} sum_j V_j (cbar_j - cbar_i) grad_i W_ij     points into the main phase
+//   N_i    = |n_i| > 0.01 / h                        (Morris 2000: reliable normal)
+//   kappa_i = -div(nhat)_i over pairs with N_i = N_j = 1, CSPM-corrected on that same set
+//   a_s,i  = sigma kappa_i n_i / rho_avg             (fluid particles with N_i = 1 only)
+// Sign check: a disc of the main phase has nhat pointing inwards and kappa = +1/R.
+// Limits: the curvature is that of the level through each particle, so it varies by about the
+// band width over R across the interface band; it is accurate where R >> 2h.
+#include "kernel.h"
+#include "neighbours.h"
+#include "params.h"
+#include "state.h"
+
+namespace droplab {
+
+void SmoothColour(const CubicSpline2D& kernel, const PairList& pairs, State& state);
+void ColourNormals(const Params& params, const PairList& pairs, State& state);
+// Needs unit normals of fluid and wall particles (after the contact-angle correction).
+void Curvature(const PairList& pairs, State& state);
+void SurfaceForce(const Params& params, State& state);
+
+}  // namespace droplab

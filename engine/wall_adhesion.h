@@ -1,0 +1,29 @@
+#pragma once
+// Wall adhesion: the contact-angle boundary condition of Qiang, Liu & Chen 2012, built on
+// Brackbill, Kothe & Zemach 1992 (METHOD.md section 3).
+// 1. Wall colour: each wall particle copies the colour of the fluid particle nearest to the point
+//    of the first fluid layer in front of it (its probe), every step, so that at the contact line
+//    grad cbar lies along the wall instead of pointing into it.
+// 2. Contact-line particles are fluid particles with a reliable normal and a wall particle within
+//    the kernel support; the wall particles that take part in their curvature are exactly those
+//    with a reliable normal within the support of a contact-line particle. Both get
+//      nhat = nhat_w cos(theta) + nhat_t sin(theta),  nhat_t = unit(n - (n . nhat_w) nhat_w),
+//    nhat_w pointing into the wall, theta measured through the main phase, and keep |n|.
+//    A fluid particle takes nhat_w and theta from its nearest wall particle.
+#include "neighbours.h"
+#include "state.h"
+
+namespace droplab {
+
+void AssignWallColour(const CellGrid& grid, State& state);
+
+// Turns the normal n to the contact angle; returns n unchanged where n is parallel to nhat_w
+// (no in-wall direction to turn towards) or zero.
+Vec2 TurnToContactAngle(const Vec2& n, const Vec2& wall_normal, double cos_theta,
+                        double sin_theta);
+
+// Rewrites normal and unit_normal of contact-line fluid particles and the wall particles they
+// reach. `contact` (size n_fluid) is scratch space, kept by the caller to avoid allocation.
+void ApplyContactAngle(const PairList& pairs, State& state, std::vector<int>& contact);
+
+}  // namespace droplab
