@@ -19,7 +19,7 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(tomlplusplus REQUIRED)
 
 add_subdirectory(engine)
-#add_subdirectory(app)
+add_subdirectory(app)
 
 option(DROPLAB_TESTS "Build tests" ON)
 if(DROPLAB_TESTS)

@@ -1,1 +1,73 @@
+// droplab: the command line. See README.md for every command.
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
 
+#include "parameter_table.h"
+#include "run_command.h"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage:\n"
+    "  droplab run CASE [--set KEY=VALUE]... [--out DIR] [--threads N] [--restart STATE]\n"
+    "      run a case file (cases/*.toml); writes DIR/series.csv, summary.json, state.csv\n"
+    "      (DIR defaults to out/<case name>)\n"
+    "  droplab keys\n"
+    "      print every case-file key as a Markdown table\n";
+
+int Usage(const char* problem) {
+  if (problem) std::fprintf(stderr, "droplab: %s\n", problem);
+  std::fputs(kUsage, problem ? stderr : stdout);
+  return problem ? 1 : 0;
+}
+
+bool ParseInt(const char* s, int& out) {
+  char* end = nullptr;
+  const long v = std::strtol(s, &end, 10);
+  if (*s == '\0' || *end != '\0' || v < 1 || v > 1024) return false;
+  out = static_cast<int>(v);
+  return true;
+}
+
+int Run(int argc, char** argv) {
+  droplab::RunOptions opt;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (a == "--set" && has_value) {
+      opt.overrides.push_back(argv[++i]);
+    } else if (a == "--out" && has_value) {
+      opt.out_dir = argv[++i];
+    } else if (a == "--threads" && has_value) {
+      if (!ParseInt(argv[++i], opt.threads)) return Usage("--threads: expected a whole number from 1 to 1024");
+    } else if (a == "--restart" && has_value) {
+      opt.restart = argv[++i];
+    } else if (a == "--quiet") {
+      opt.progress = false;
+    } else if (a.rfind("--", 0) == 0) {
+      return Usage(("unknown option or missing value: " + a).c_str());
+    } else if (opt.case_path.empty()) {
+      opt.case_path = a;
+    } else {
+      return Usage(("unexpected argument: " + a).c_str());
+    }
+  }
+  if (opt.case_path.empty()) return Usage("run: which case? e.g. droplab run cases/wetting.toml");
+  return droplab::RunCase(opt);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) return Usage("no command");
+  const std::string cmd = argv[1];
+  if (cmd == "run") return Run(argc, argv);
+  if (cmd == "keys") {
+    std::fputs(droplab::CaseKeysMarkdown().c_str(), stdout);
+    return 0;
+  }
+  if (cmd == "--help" || cmd == "-h" || cmd == "help") return Usage(nullptr);
+  return Usage(("unknown command: " + cmd).c_str());
+}

@@ -1,0 +1,51 @@
+#pragma once
+// The files of a run (documented in README.md, "Output files"):
+//   series.csv   a header row, then one row per output interval: t and the case's diagnostics
+//   summary.json counts, speed, and the final, equilibrium and reference values
+// Rows are flushed as they are written, and summary.json is written to a temporary name and
+// renamed, so whatever a stopped run leaves behind is complete and valid.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "engine/diagnostics.h"
+
+namespace droplab {
+
+class SeriesWriter {
+ public:
+  // Throws std::runtime_error naming the file when it cannot be created.
+  SeriesWriter(const std::string& path, const std::vector<std::string>& names);
+  ~SeriesWriter();
+  SeriesWriter(const SeriesWriter&) = delete;
+  SeriesWriter& operator=(const SeriesWriter&) = delete;
+  void Write(double t, const Diagnostics& d);
+
+ private:
+  std::FILE* file_;
+};
+
+// A time series kept in memory to average its last part.
+struct Series {
+  std::vector<double> t;
+  std::vector<Diagnostics> rows;
+  // Mean of each diagnostic over rows with t >= from (NaN values skipped).
+  Diagnostics MeanFrom(double from) const;
+};
+
+struct RunSummary {
+  std::string case_name, case_path, status, message;
+  std::vector<std::pair<std::string, int>> particles;  // by phase name, then "wall"
+  long long steps = 0;
+  double simulated_time = 0, wall_time = 0, particle_steps_per_second = 0;
+  int threads = 0;
+  double sound_speed = 0, dx = 0;
+  double equilibrium_from = 0, equilibrium_to = 0;
+  Diagnostics final_values, equilibrium, reference;
+};
+
+// Writes path atomically (temporary file, then rename). Throws std::runtime_error on failure.
+void WriteSummary(const std::string& path, const RunSummary& s);
+void WriteFileAtomically(const std::string& path, const std::string& text);
+
+}  // namespace droplab

@@ -1,0 +1,21 @@
+#pragma once
+// The particle state a run ends with, and a later run can start from (`--restart FILE`).
+// Text, so that it can be read and plotted by anything:
+//   # DropLab state, version 1
+//   # time <simulated time, s>
+//   # step <steps taken>
+//   x,y,vx,vy,rho,phase          (SI units; phase by name)
+//   one row per fluid particle, 17 significant digits, so a restart continues bit for bit
+// Wall particles are not stored: they never move, and are rebuilt from the case.
+#include <string>
+
+#include "engine/params.h"
+#include "engine/state.h"
+
+namespace droplab {
+
+void WriteStateFile(const std::string& path, const Params& params, const State& state);
+// Throws CaseError (case_file.h) naming the file and line on bad input.
+State ReadStateFile(const std::string& path, const Params& params);
+
+}  // namespace droplab
