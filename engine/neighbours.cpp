@@ -6,8 +6,9 @@
 
 namespace droplab {
 
-CellGrid::CellGrid(const Params& p, double support)
+CellGrid::CellGrid(const Params& p, double support, double skin)
     : periodic_(p.periodic), support_(support), support2_(support * support) {
+  const double reach = support + skin;
   Vec2 lo = p.domain_min, hi = p.domain_max;
   const double margin = 4.0 * support;
   const auto grow = [&](int side, double& bound, double sign) {
@@ -25,8 +26,8 @@ CellGrid::CellGrid(const Params& p, double support)
   origin_ = lo;
   period_ = p.domain_max - p.domain_min;
   const Vec2 size = hi - lo;
-  nx_ = std::max(1, static_cast<int>(std::floor(size.x() / support)));
-  ny_ = std::max(1, static_cast<int>(std::floor(size.y() / support)));
+  nx_ = std::max(1, static_cast<int>(std::floor(size.x() / reach)));
+  ny_ = std::max(1, static_cast<int>(std::floor(size.y() / reach)));
   // Three distinct cells per periodic axis, or one neighbour cell would be visited twice.
   assert(!periodic_[0] || nx_ >= 3);
   assert(!periodic_[1] || ny_ >= 3);
@@ -74,38 +75,6 @@ void CellGrid::Bin(const std::vector<Vec2>& pos) {
   for (int i = 0; i < n; ++i) cell_items_[fill[particle_cell_[i]]++] = i;
 }
 
-void CellGrid::BuildPairs(const State& s, const CubicSpline2D& kernel, PairList& pairs) const {
-  const int n = s.size();
-  pairs.offset.resize(n + 1);
-  pairs.offset[0] = 0;
-  std::vector<int> count(n);
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) {
-    int c = 0;
-    ForEachNear(s.pos, s.pos[i], [&](int j, const Vec2&, double) { c += (j != i); });
-    count[i] = c;
-  }
-  for (int i = 0; i < n; ++i) pairs.offset[i + 1] = pairs.offset[i] + count[i];
-  const int total = pairs.offset[n];
-  pairs.j.resize(total);
-  pairs.w.resize(total);
-  pairs.grad.resize(total);
-  pairs.xij.resize(total);
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) {
-    int k = pairs.offset[i];
-    ForEachNear(s.pos, s.pos[i], [&](int j, const Vec2& d, double r2) {
-      if (j == i) return;
-      const double r = std::sqrt(r2);
-      pairs.j[k] = j;
-      pairs.w[k] = kernel.W(r);
-      pairs.grad[k] = r > 0 ? Vec2(d * (kernel.dWdr(r) / r)) : Vec2::Zero();
-      pairs.xij[k] = d;
-      ++k;
-    });
-  }
-}
-
 int CellGrid::NearestFluid(const State& s, const Vec2& p) const {
   int best = -1;
   double best_r2 = 0;
@@ -117,6 +86,76 @@ int CellGrid::NearestFluid(const State& s, const Vec2& p) const {
     }
   });
   return best;
+}
+
+// Half a smoothing length of skin: rebuilt every few tens of steps in the paper's cases, for
+// about 1.5 times as many candidates as pairs.
+NeighbourList::NeighbourList(const Params& p, double support)
+    : grid_(p, support, 0.5 * p.h()), support_(support), skin_(0.5 * p.h()) {}
+
+void NeighbourList::Rebuild(const State& s) {
+  const int n = s.size();
+  grid_.Bin(s.pos);
+  const double reach = support_ + skin_;
+  cand_offset_.resize(n + 1);
+  cand_offset_[0] = 0;
+  std::vector<int> count(n);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    int c = 0;
+    grid_.ForEachWithin(s.pos, s.pos[i], reach, [&](int j, const Vec2&, double) { c += (j != i); });
+    count[i] = c;
+  }
+  for (int i = 0; i < n; ++i) cand_offset_[i + 1] = cand_offset_[i] + count[i];
+  cand_.resize(cand_offset_[n]);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    int k = cand_offset_[i];
+    grid_.ForEachWithin(s.pos, s.pos[i], reach, [&](int j, const Vec2&, double) {
+      if (j != i) cand_[k++] = j;
+    });
+  }
+  built_at_ = s.pos;
+  ++rebuilds_;
+}
+
+bool NeighbourList::Update(const State& s, const CubicSpline2D& kernel, PairList& pairs) {
+  bool stale = built_at_.size() != s.pos.size();
+  if (!stale) {
+    const double limit2 = 0.25 * skin_ * skin_;
+    for (int i = 0; i < s.n_fluid && !stale; ++i)
+      stale = grid_.Separation(s.pos[i], built_at_[i]).squaredNorm() > limit2;
+  }
+  if (stale) Rebuild(s);
+
+  const int n = s.size();
+  const size_t total = cand_.size();
+  pairs.offset.assign(cand_offset_.begin(), cand_offset_.end() - 1);
+  pairs.count.resize(n);
+  pairs.j.resize(total);
+  pairs.w.resize(total);
+  pairs.grad.resize(total);
+  pairs.xij.resize(total);
+  const double support2 = support_ * support_;
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    int k = cand_offset_[i];
+    const Vec2 xi = s.pos[i];
+    for (int c = cand_offset_[i]; c < cand_offset_[i + 1]; ++c) {
+      const int j = cand_[c];
+      const Vec2 d = grid_.Separation(xi, s.pos[j]);
+      const double r2 = d.squaredNorm();
+      if (r2 >= support2) continue;
+      const double r = std::sqrt(r2);
+      pairs.j[k] = j;
+      pairs.w[k] = kernel.W(r);
+      pairs.grad[k] = r > 0 ? Vec2(d * (kernel.dWdr(r) / r)) : Vec2::Zero();
+      pairs.xij[k] = d;
+      ++k;
+    }
+    pairs.count[i] = k - cand_offset_[i];
+  }
+  return stale;
 }
 
 }  // namespace droplab

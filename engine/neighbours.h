@@ -1,10 +1,13 @@
 #pragma once
-// Neighbour search by a uniform cell list of cell size >= 2h, rebuilt every step (linear in the
-// particle count). Each particle's list holds every other particle within the kernel support, in
-// a fixed order (cells row by row, particles by index), together with the kernel value and
-// gradient of the pair: the later passes read these instead of recomputing distances, and
-// because each particle sums its own list in that order, results do not depend on the number of
-// threads.
+// Neighbour search in two levels, both linear in the particle count.
+// 1. A uniform cell list with cells of at least 2h + skin gives each particle its candidates:
+//    every particle within 2h + skin, in a fixed order (cells row by row, particles by index).
+//    It is rebuilt only when some particle has moved more than skin / 2 since the last build,
+//    so no pair within 2h can be missing from the candidates in between.
+// 2. Every step, the pair list keeps the candidates within 2h, with the kernel value and
+//    gradient of each pair: the later passes read these instead of recomputing distances.
+// Each particle sums its own list in that order, so results do not depend on the number of
+// threads; when the candidates are rebuilt depends on positions only.
 #include <vector>
 
 #include "kernel.h"
@@ -14,25 +17,30 @@
 namespace droplab {
 
 struct PairList {
-  std::vector<int> offset;  // pairs of particle i are [offset[i], offset[i+1])
+  std::vector<int> offset;  // pairs of particle i are [offset[i], offset[i] + count[i])
+  std::vector<int> count;
   std::vector<int> j;
   std::vector<double> w;    // W_ij
   std::vector<Vec2> grad;   // grad_i W_ij
   std::vector<Vec2> xij;    // x_i - x_j, nearest periodic image
   int begin(int i) const { return offset[i]; }
-  int end(int i) const { return offset[i + 1]; }
+  int end(int i) const { return offset[i] + count[i]; }
 };
 
 class CellGrid {
  public:
   // The grid covers the fluid box and its walls; open sides get a margin and particles beyond it
-  // are counted in the edge cells, which keeps the search exact.
-  CellGrid(const Params& params, double support);
+  // are counted in the edge cells, which keeps the search exact. Queries find every particle
+  // within `support` of a point as long as none has moved more than (cell size - support) / 2
+  // since Bin().
+  CellGrid(const Params& params, double support, double skin);
 
   void Bin(const std::vector<Vec2>& pos);
-  void BuildPairs(const State& state, const CubicSpline2D& kernel, PairList& pairs) const;
   // The fluid particle nearest to p within the support, or -1.
   int NearestFluid(const State& state, const Vec2& p) const;
+  // Calls f(j, x_p - x_j, r^2) for every particle j within `radius` (at most the cell size) of p.
+  template <class F>
+  void ForEachWithin(const std::vector<Vec2>& pos, const Vec2& p, double radius, F&& f) const;
   // Calls f(j, x_p - x_j, r^2) for every particle j within the support of point p.
   template <class F>
   void ForEachNear(const std::vector<Vec2>& pos, const Vec2& p, F&& f) const;
@@ -48,6 +56,7 @@ class CellGrid {
   std::array<bool, 2> periodic_;
   double support_, support2_;
   int nx_, ny_;
+  friend class NeighbourList;
   double cell_w_, cell_h_;
   std::vector<int> cell_start_;   // ncells + 1
   std::vector<int> cell_items_;   // particle indices grouped by cell, ascending inside a cell
@@ -56,6 +65,13 @@ class CellGrid {
 
 template <class F>
 void CellGrid::ForEachNear(const std::vector<Vec2>& pos, const Vec2& p, F&& f) const {
+  ForEachWithin(pos, p, support_, f);
+}
+
+template <class F>
+void CellGrid::ForEachWithin(const std::vector<Vec2>& pos, const Vec2& p, double radius,
+                             F&& f) const {
+  const double radius2 = radius * radius;
   const int cx = CellX(p.x()), cy = CellY(p.y());
   for (int dy = -1; dy <= 1; ++dy) {
     const int y = Wrap(cy + dy, ny_, periodic_[1]);
@@ -68,10 +84,30 @@ void CellGrid::ForEachNear(const std::vector<Vec2>& pos, const Vec2& p, F&& f) c
         const int j = cell_items_[k];
         const Vec2 d = Separation(p, pos[j]);
         const double r2 = d.squaredNorm();
-        if (r2 < support2_) f(j, d, r2);
+        if (r2 < radius2) f(j, d, r2);
       }
     }
   }
 }
+
+// The candidate lists and the per-step pair list (level 2 above).
+class NeighbourList {
+ public:
+  NeighbourList(const Params& params, double support);
+
+  // Rebuilds the candidates if needed, then the pairs; returns whether it rebuilt.
+  bool Update(const State& state, const CubicSpline2D& kernel, PairList& pairs);
+  const CellGrid& grid() const { return grid_; }
+  long long rebuilds() const { return rebuilds_; }
+
+ private:
+  void Rebuild(const State& state);
+
+  CellGrid grid_;
+  double support_, skin_;
+  std::vector<int> cand_offset_, cand_;
+  std::vector<Vec2> built_at_;
+  long long rebuilds_ = 0;
+};
 
 }  // namespace droplab

@@ -49,7 +49,7 @@ Solver::Solver(Params params) : Solver(params, BuildInitialState(params)) {}
 Solver::Solver(Params params, State initial)
     : params_(std::move(params)),
       kernel_(params_.h()),
-      grid_(params_, kernel_.support()),
+      neighbours_(params_, kernel_.support()),
       state_(std::move(initial)),
       event_done_(params_.events.size(), false) {
   for (size_t e = 0; e < params_.events.size(); ++e)
@@ -66,14 +66,13 @@ void Solver::SetContactAngle(int side, double degrees) {
 void Solver::Evaluate(double dt) {
   State& s = state_;
   StageTimer timer(profile_);
-  grid_.Bin(s.pos);
-  grid_.BuildPairs(s, kernel_, pairs_);
+  neighbours_.Update(s, kernel_, pairs_);
   timer.Lap(kStageNeighbours);
   Continuity(pairs_, s);
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < s.n_fluid; ++i) s.rho[i] += dt * s.drho[i];
   EquationOfState(params_, s);
-  AssignWallColour(grid_, s);
+  AssignWallColour(neighbours_.grid(), s);
   ExtrapolateWalls(params_, pairs_, s);
   timer.Lap(kStageWalls);
   SmoothColour(kernel_, pairs_, s);

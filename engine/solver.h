@@ -53,7 +53,7 @@ class Solver {
 
   const Params& params() const { return params_; }
   const State& state() const { return state_; }
-  const CellGrid& grid() const { return grid_; }
+  const CellGrid& grid() const { return neighbours_.grid(); }
   const CubicSpline2D& kernel() const { return kernel_; }
   const Profile& profile() const { return profile_; }
   StepLimits limits() const { return limits_; }
@@ -69,7 +69,7 @@ class Solver {
 
   Params params_;
   CubicSpline2D kernel_;
-  CellGrid grid_;
+  NeighbourList neighbours_;
   State state_;
   PairList pairs_;
   std::vector<int> contact_scratch_;
