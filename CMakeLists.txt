@@ -25,7 +25,7 @@ option(DROPLAB_TESTS "Build tests" ON)
 if(DROPLAB_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
-  #add_subdirectory(tests)
+  add_subdirectory(tests)
 endif()
 
 option(DROPLAB_BENCH "Build benchmarks" ON)

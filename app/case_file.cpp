@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <set>
 #include <sstream>
 #include <toml++/toml.h>
@@ -12,9 +13,12 @@
 namespace droplab {
 namespace {
 
+// Values that came from --set, by node, so messages name the option instead of a file line.
+thread_local std::map<const toml::node*, std::string> g_set_sources;
+
 std::string Where(const std::string& file, const toml::node* n) {
-  if (n != nullptr && n->source().path && n->source().path->rfind("--set", 0) == 0)
-    return *n->source().path;
+  if (const auto it = g_set_sources.find(n); n != nullptr && it != g_set_sources.end())
+    return it->second;
   std::ostringstream o;
   o << file;
   if (n != nullptr && n->source().begin.line > 0) o << ":" << n->source().begin.line;
@@ -170,6 +174,7 @@ void ApplyOverride(toml::table& root, const std::string& text) {
   if (t == nullptr) throw CaseError(source + ": the key's parent is not a table");
   toml::node* v = parsed.get("v");
   t->insert_or_assign(parts.back(), *v);
+  g_set_sources[t->get(parts.back())] = source;
 }
 
 int PhaseIndex(const std::vector<Phase>& phases, const std::string& file, const toml::node* n,
@@ -230,6 +235,11 @@ Params ReadParams(const std::string& file, const toml::table& root) {
   const TableReader surface = require_section("surface");
   p.sigma = surface.Positive("sigma", "N/m");
   const double angle = surface.Angle("contact_angle");
+  const std::string rule = surface.String("wall_colour", std::string("normal"));
+  if (rule == "contact_angle") p.wall_colour = WallColourRule::kAlongContactAngle;
+  else if (rule != "normal") Fail(file, surface.Node("wall_colour"), "surface.wall_colour", "expected \"normal\" or \"contact_angle\", got \"" + rule + "\"");
+  p.turned_depth_dx = surface.Number("turned_depth", 2 * p.h_over_dx);
+  if (!(p.turned_depth_dx >= 0)) Fail(file, surface.Node("turned_depth"), "surface.turned_depth", "expected a number >= 0 (in dx)");
   p.main_phase = PhaseIndex(p.phases, file, surface.Node("main_phase"), "surface.main_phase", surface.String("main_phase"));
 
   // Walls.
@@ -365,6 +375,7 @@ Case LoadCase(const std::string& path, const std::vector<std::string>& overrides
       << ": not valid TOML: " << e.description();
     throw CaseError(o.str());
   }
+  g_set_sources.clear();
   for (const std::string& o : overrides) ApplyOverride(root, o);
   CheckKnownKeys(path, root, "");
   Case c;

@@ -42,6 +42,8 @@ const std::vector<KeySpec>& CaseKeys() {
         {"fill[].radius_y", K::kNumber, "m", "required for an ellipse", "semi-axis along y, > 0"},
         {"surface.sigma", K::kNumber, "N/m", "required", "interfacial tension, > 0"},
         {"surface.contact_angle", K::kNumber, "deg", "required", "default static contact angle of every wall, through the main phase, in (0, 180)"},
+        {"surface.turned_depth", K::kNumber, "dx", "2 h_over_dx", "contact-line fluid particles closer than this to a wall get the contact-angle normal; METHOD.md turns all within 2h, 1 turns only the first fluid layer, 0 only wall particles"},
+        {"surface.wall_colour", K::kString, "", "\"normal\"", "how wall particles get their colour: \"normal\" copies the first fluid layer in front (the paper), \"contact_angle\" continues the interface into the wall at the contact angle"},
         {"surface.main_phase", K::kString, "", "required", "the phase with colour 1; contact angles are measured through it"},
         {"particles.dx", K::kNumber, "m", "required", "initial lattice spacing, > 0"},
         {"particles.h_over_dx", K::kNumber, "", "1.5", "smoothing length over dx, in [1, 3]"},

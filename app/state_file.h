@@ -5,7 +5,8 @@
 //   # time <simulated time, s>
 //   # step <steps taken>
 //   x,y,vx,vy,rho,phase          (SI units; phase by name)
-//   one row per fluid particle, 17 significant digits, so a restart continues bit for bit
+//   one row per fluid particle, 17 significant digits (a restart continues the run closely,
+//   not bit for bit: forces are re-evaluated from the stored full-step velocities)
 // Wall particles are not stored: they never move, and are rebuilt from the case.
 #include <string>
 

@@ -45,6 +45,9 @@ struct ShearEvent {
   double height = 0;      // l, m
 };
 
+// How wall particles get their colour (wall_adhesion.h).
+enum class WallColourRule { kAlongNormal, kAlongContactAngle };
+
 enum class DiagnosticsKind { kNone, kMeniscus, kDrop };
 
 struct Params {
@@ -55,6 +58,10 @@ struct Params {
   std::vector<Phase> phases;
   int main_phase = 0;  // colour 1; every other phase has colour 0
   double sigma = 0;    // interfacial tension, N/m
+  WallColourRule wall_colour = WallColourRule::kAlongNormal;
+  // Contact-line fluid particles closer than this to the wall surface get the turned normal
+  // (wall_adhesion.h); in units of dx. METHOD.md turns all within 2h (3 at h = 1.5 dx).
+  double turned_depth_dx = 3.0;
 
   double dx = 0;  // initial lattice spacing, m
   double h_over_dx = 1.5;

@@ -72,14 +72,15 @@ void Solver::Evaluate(double dt) {
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < s.n_fluid; ++i) s.rho[i] += dt * s.drho[i];
   EquationOfState(params_, s);
-  AssignWallColour(neighbours_.grid(), s);
+  AssignWallColour(params_, neighbours_.grid(), s);
   ExtrapolateWalls(params_, pairs_, s);
   timer.Lap(kStageWalls);
   SmoothColour(kernel_, pairs_, s);
   timer.Lap(kStageColour);
   ColourNormals(params_, pairs_, s);
   timer.Lap(kStageNormals);
-  ApplyContactAngle(pairs_, s, contact_scratch_);
+  ApplyContactAngle(pairs_, params_.turned_depth_dx * params_.dx, params_.dx, s, contact_scratch_,
+                    contact_r2_scratch_);
   timer.Lap(kStageAdhesion);
   Curvature(pairs_, s);
   timer.Lap(kStageCurvature);

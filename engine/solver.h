@@ -73,6 +73,7 @@ class Solver {
   State state_;
   PairList pairs_;
   std::vector<int> contact_scratch_;
+  std::vector<double> contact_r2_scratch_;
   std::vector<bool> event_done_;
   Profile profile_;
   StepLimits limits_{};

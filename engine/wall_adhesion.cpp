@@ -1,13 +1,32 @@
 #include "wall_adhesion.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace droplab {
 
-void AssignWallColour(const CellGrid& grid, State& s) {
+void AssignWallColour(const Params& p, const CellGrid& grid, State& s) {
   const int nw = s.n_wall();
+  const bool along_angle = p.wall_colour == WallColourRule::kAlongContactAngle;
+  const auto colour_at = [&](const Vec2& x) {
+    const int f = grid.NearestFluid(s, x);
+    return f >= 0 ? s.colour[f] : -1.0;  // -1: no fluid there
+  };
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < nw; ++k) {
-    const int f = grid.NearestFluid(s, s.wall_probe[k]);
-    s.colour[s.n_fluid + k] = f >= 0 ? s.colour[f] : 0.0;
+    const Vec2& probe = s.wall_probe[k];
+    const double straight = colour_at(probe);
+    double c = straight;
+    if (along_angle && s.wall_side[k] >= 0 && s.wall_cos[k] != 0) {
+      const Vec2& x = s.pos[s.n_fluid + k];
+      const double depth = (x - probe).norm() - 0.5 * p.dx;
+      const double shift = depth * std::abs(s.wall_cos[k]) / s.wall_sin[k];
+      const Vec2 t(-s.wall_normal[k].y(), s.wall_normal[k].x());
+      const double a = colour_at(probe + shift * t), b = colour_at(probe - shift * t);
+      const double known_a = a >= 0 ? a : straight, known_b = b >= 0 ? b : straight;
+      c = s.wall_cos[k] > 0 ? std::max(known_a, known_b) : std::min(known_a, known_b);
+    }
+    s.colour[s.n_fluid + k] = c >= 0 ? c : 0.0;
   }
 }
 
@@ -19,22 +38,23 @@ Vec2 TurnToContactAngle(const Vec2& n, const Vec2& nw, double cos_t, double sin_
   return mag * (cos_t * nw + sin_t * (tangential / t));
 }
 
-void ApplyContactAngle(const PairList& pairs, State& s, std::vector<int>& contact) {
+void ApplyContactAngle(const PairList& pairs, double turned_depth, double dx, State& s,
+                       std::vector<int>& contact, std::vector<double>& contact_r2) {
   const int nf = s.n_fluid;
   contact.assign(nf, -1);
+  contact_r2.assign(nf, 0.0);
   // Each contact-line fluid particle remembers its nearest wall particle (first in list order on
   // a tie, so the choice does not depend on threads).
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < nf; ++i) {
     if (!s.reliable[i]) continue;
-    double best = 0;
     for (int k = pairs.begin(i); k < pairs.end(i); ++k) {
       const int j = pairs.j[k];
       if (!s.is_wall(j)) continue;
       const double r2 = pairs.xij[k].squaredNorm();
-      if (contact[i] < 0 || r2 < best) {
+      if (contact[i] < 0 || r2 < contact_r2[i]) {
         contact[i] = j;
-        best = r2;
+        contact_r2[i] = r2;
       }
     }
   }
@@ -54,9 +74,11 @@ void ApplyContactAngle(const PairList& pairs, State& s, std::vector<int>& contac
     s.normal[i] = TurnToContactAngle(s.normal[i], s.wall_normal[w], s.wall_cos[w], s.wall_sin[w]);
     s.unit_normal[i] = s.normal[i].normalized();
   }
+  // The nearest wall particle lies half a spacing behind the wall surface.
+  const double reach = turned_depth + 0.5 * dx;
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < nf; ++i) {
-    if (contact[i] < 0) continue;
+    if (contact[i] < 0 || contact_r2[i] >= reach * reach) continue;
     const int w = contact[i] - nf;
     s.normal[i] = TurnToContactAngle(s.normal[i], s.wall_normal[w], s.wall_cos[w], s.wall_sin[w]);
     s.unit_normal[i] = s.normal[i].normalized();

@@ -11,19 +11,22 @@
 //    nhat_w pointing into the wall, theta measured through the main phase, and keep |n|.
 //    A fluid particle takes nhat_w and theta from its nearest wall particle.
 #include "neighbours.h"
+#include "params.h"
 #include "state.h"
 
 namespace droplab {
 
-void AssignWallColour(const CellGrid& grid, State& state);
+void AssignWallColour(const Params& params, const CellGrid& grid, State& state);
 
 // Turns the normal n to the contact angle; returns n unchanged where n is parallel to nhat_w
 // (no in-wall direction to turn towards) or zero.
 Vec2 TurnToContactAngle(const Vec2& n, const Vec2& wall_normal, double cos_theta,
                         double sin_theta);
 
-// Rewrites normal and unit_normal of contact-line fluid particles and the wall particles they
-// reach. `contact` (size n_fluid) is scratch space, kept by the caller to avoid allocation.
-void ApplyContactAngle(const PairList& pairs, State& state, std::vector<int>& contact);
+// Rewrites normal and unit_normal of the wall particles that contact-line particles reach, and
+// of the contact-line particles closer than `turned_depth` to the wall surface (METHOD.md: 2h,
+// all of them). `contact`, `contact_r2` (size n_fluid) are scratch, kept by the caller.
+void ApplyContactAngle(const PairList& pairs, double turned_depth, double dx, State& state,
+                       std::vector<int>& contact, std::vector<double>& contact_r2);
 
 }  // namespace droplab

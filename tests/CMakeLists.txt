@@ -1,0 +1,22 @@
+include(GoogleTest)
+
+# Tests that build a case in code share these helpers.
+add_library(droplab_test_cases STATIC engine/test_cases.cpp engine/case_runner.cpp)
+target_link_libraries(droplab_test_cases PUBLIC droplab_app GTest::gtest)
+target_include_directories(droplab_test_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+function(droplab_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE droplab_test_cases droplab_app GTest::gtest_main)
+  # Physics tests run whole cases for tens of seconds: no discovery-time per-test timeout.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "DROPLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()
+
+droplab_test(engine_unit_tests engine/kernel_test.cpp engine/cspm_test.cpp
+  engine/adhesion_test.cpp engine/neighbours_test.cpp)
+droplab_test(engine_interface_tests engine/curvature_test.cpp engine/laplace_test.cpp
+  engine/still_fluid_test.cpp)
+droplab_test(engine_case_tests engine/tank_test.cpp engine/wetting_test.cpp
+  engine/shear_test.cpp)
+droplab_test(app_tests app/case_file_test.cpp app/run_test.cpp)

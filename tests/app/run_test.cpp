@@ -1,0 +1,106 @@
+// `droplab run`: the same bytes on 1 and 2 threads, a restart that continues, a blow-up that
+// stops with its time and step and leaves valid files.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "app/run_command.h"
+#include "engine/case_runner.h"
+
+namespace droplab {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path Fresh(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("droplab_run_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+int RunWetting(const std::string& out, int threads, std::vector<std::string> sets, std::string restart = "") {
+  RunOptions opt;
+  opt.case_path = test::CasePath("wetting");
+  opt.overrides = std::move(sets);
+  opt.out_dir = out;
+  opt.threads = threads;
+  opt.restart = std::move(restart);
+  opt.progress = false;
+  return RunCase(opt);
+}
+
+TEST(Run, OneAndTwoThreadsWriteTheSameBytes) {
+  const fs::path a = Fresh("t1"), b = Fresh("t2");
+  const std::vector<std::string> sets = {"time.end=30e-6", "time.output_interval=2e-6"};
+  ASSERT_EQ(RunWetting(a.string(), 1, sets), 0);
+  ASSERT_EQ(RunWetting(b.string(), 2, sets), 0);
+  const std::string sa = Slurp(a / "series.csv");
+  EXPECT_GT(std::count(sa.begin(), sa.end(), '\n'), 15);
+  EXPECT_EQ(sa, Slurp(b / "series.csv"));
+  EXPECT_EQ(Slurp(a / "state.csv"), Slurp(b / "state.csv"));
+}
+
+// Positions of the fluid particles in a state file.
+std::vector<std::pair<double, double>> Positions(const fs::path& p) {
+  std::ifstream in(p);
+  std::vector<std::pair<double, double>> xy;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line[0] == 'x') continue;
+    double x, y;
+    char comma;
+    std::istringstream(line) >> x >> comma >> y;
+    xy.emplace_back(x, y);
+  }
+  return xy;
+}
+
+TEST(Run, RestartContinuesTheRun) {
+  const fs::path whole = Fresh("whole"), first = Fresh("first"), second = Fresh("second");
+  ASSERT_EQ(RunWetting(whole.string(), 2, {"time.end=20e-6", "time.output_interval=10e-6"}), 0);
+  ASSERT_EQ(RunWetting(first.string(), 2, {"time.end=10e-6", "time.output_interval=10e-6"}), 0);
+  ASSERT_EQ(RunWetting(second.string(), 2, {"time.end=20e-6", "time.output_interval=10e-6"},
+                (first / "state.csv").string()),
+            0);
+  // Not bit for bit: the restart evaluates forces from full-step velocities (the running solver
+  // kept half-step ones) and rebuilds its neighbour candidates at another step. The runs must
+  // agree to far below a particle spacing (5e-6 m) all the same.
+  const auto a = Positions(whole / "state.csv"), b = Positions(second / "state.csv");
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_EQ(a.size(), 5100u);
+  double worst = 0;
+  for (size_t i = 0; i < a.size(); ++i)
+    worst = std::max(worst, std::hypot(a[i].first - b[i].first, a[i].second - b[i].second));
+  EXPECT_LT(worst, 1e-3 * 5e-6);
+}
+
+TEST(Run, BlowUpStopsWithTimeAndStepAndLeavesValidFiles) {
+  // c0 = 2 m/s is far too soft for the wetting start: the density error passes 10 %.
+  const fs::path out = Fresh("blowup");
+  testing::internal::CaptureStderr();
+  const int code = RunWetting(out.string(), 2, {"eos.sound_speed=2", "time.end=0.1e-3", "time.output_interval=1e-6"});
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(code, 3);
+  EXPECT_NE(err.find("blew up"), std::string::npos) << err;
+  EXPECT_NE(err.find("at t = "), std::string::npos) << err;
+  EXPECT_NE(err.find(", step "), std::string::npos) << err;
+  const std::string summary = Slurp(out / "summary.json");
+  EXPECT_NE(summary.find("\"status\": \"blew_up\""), std::string::npos);
+  const std::string series = Slurp(out / "series.csv");
+  ASSERT_FALSE(series.empty());
+  EXPECT_EQ(series.back(), '\n');  // every row complete
+  EXPECT_FALSE(fs::exists(out / "state.csv"));
+}
+
+}  // namespace
+}  // namespace droplab

@@ -1,0 +1,65 @@
+// The cubic spline on a square lattice: partition of unity, first moments, and dW/dr.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/kernel.h"
+#include "engine/vec.h"
+
+namespace droplab {
+namespace {
+
+constexpr double kDx = 1.0;
+
+// Sum over the lattice points around the origin (the origin itself included).
+template <class F>
+void ForLattice(double h, F&& f) {
+  const int reach = static_cast<int>(std::ceil(2 * h / kDx)) + 1;
+  for (int j = -reach; j <= reach; ++j)
+    for (int i = -reach; i <= reach; ++i) f(Eigen::Vector2d(i * kDx, j * kDx));
+}
+
+TEST(Kernel, IntegratesToOne) {
+  // Midpoint quadrature on a fine grid: the error is O(step^2).
+  const CubicSpline2D k(1.0);
+  const double step = 0.01;
+  double sum = 0;
+  for (double y = -2 + step / 2; y < 2; y += step)
+    for (double x = -2 + step / 2; x < 2; x += step) sum += k.W(std::hypot(x, y)) * step * step;
+  EXPECT_NEAR(sum, 1.0, 1e-4);
+}
+
+TEST(Kernel, LatticeSumsAreUnityAndIdentity) {
+  // At h = 1.5 dx, sum V W = 1 and sum V (x_j - x_i) (grad W)^T = I within about 1 % on a lattice
+  // (the cubic spline is not exactly normalised on a discrete lattice).
+  const CubicSpline2D k(1.5 * kDx);
+  double sum_w = 0;
+  Eigen::Matrix2d m = Eigen::Matrix2d::Zero();
+  ForLattice(k.h(), [&](const Eigen::Vector2d& xj) {
+    const double r = xj.norm();
+    sum_w += kDx * kDx * k.W(r);
+    if (r > 0) {
+      const Eigen::Vector2d xij = -xj;  // x_i - x_j with x_i at the origin
+      const Eigen::Vector2d grad = xij * (k.dWdr(r) / r);
+      m -= kDx * kDx * xij * grad.transpose();
+    }
+  });
+  EXPECT_NEAR(sum_w, 1.0, 0.01);
+  EXPECT_NEAR(m(0, 0), 1.0, 0.01);
+  EXPECT_NEAR(m(1, 1), 1.0, 0.01);
+  EXPECT_NEAR(m(0, 1), 0.0, 1e-12);
+}
+
+TEST(Kernel, DerivativeMatchesFiniteDifference) {
+  const CubicSpline2D k(0.7);
+  for (double r = 0.05; r < 1.4; r += 0.05) {
+    const double e = 1e-6;
+    const double fd = (k.W(r + e) - k.W(r - e)) / (2 * e);
+    EXPECT_NEAR(k.dWdr(r), fd, 1e-6 * std::abs(k.W(0))) << "r = " << r;
+  }
+  EXPECT_EQ(k.W(1.4), 0.0);
+  EXPECT_EQ(k.dWdr(1.4), 0.0);
+}
+
+}  // namespace
+}  // namespace droplab
