@@ -1,5 +1,6 @@
 # Case files, outputs and the command line: the only place that knows all the other parts.
 add_library(droplab_app STATIC case_file.cpp parameter_table.cpp run_command.cpp outputs.cpp
+  validation.cpp
   state_file.cpp)
 target_include_directories(droplab_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(droplab_app PUBLIC droplab_engine tomlplusplus::tomlplusplus)

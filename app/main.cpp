@@ -6,6 +6,7 @@
 
 #include "parameter_table.h"
 #include "run_command.h"
+#include "validation.h"
 
 namespace {
 
@@ -14,6 +15,8 @@ constexpr const char* kUsage =
     "  droplab run CASE [--set KEY=VALUE]... [--out DIR] [--threads N] [--restart STATE]\n"
     "      run a case file (cases/*.toml); writes DIR/series.csv, summary.json, state.csv\n"
     "      (DIR defaults to out/<case name>)\n"
+    "  droplab validate [--cases DIR] [--out DIR] [--threads N] [NAME...]\n"
+    "      run the validation runs (tank_30 ... wetting_120) and print the accuracy table\n"
     "  droplab keys\n"
     "      print every case-file key as a Markdown table\n";
 
@@ -64,6 +67,7 @@ int main(int argc, char** argv) {
   if (argc < 2) return Usage("no command");
   const std::string cmd = argv[1];
   if (cmd == "run") return Run(argc, argv);
+  if (cmd == "validate") return droplab::ValidateCommand(argc, argv);
   if (cmd == "keys") {
     std::fputs(droplab::CaseKeysMarkdown().c_str(), stdout);
     return 0;

@@ -28,7 +28,7 @@ double Since(Clock::time_point t0) {
 
 }  // namespace
 
-int RunCase(const RunOptions& opt) {
+int RunCase(const RunOptions& opt, RunSummary* summary_out, Series* series_out) {
   // Everything that can be refused is checked before the first file is written.
   Case c;
   std::unique_ptr<Solver> solver;
@@ -143,6 +143,8 @@ int RunCase(const RunOptions& opt) {
     std::fprintf(stderr, "droplab: %s\n", e.what());
     return 1;
   }
+  if (summary_out) *summary_out = summary;
+  if (series_out) *series_out = std::move(series);
   if (status == "blew_up") {
     std::fprintf(stderr, "droplab: %s: the run blew up: %s\n", c.name.c_str(), message.c_str());
     return 3;

@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "outputs.h"
+
 namespace droplab {
 
 struct RunOptions {
@@ -15,6 +17,8 @@ struct RunOptions {
 };
 
 // Exit codes: 0 done, 1 bad input (nothing written), 3 the run blew up, 130 interrupted.
-int RunCase(const RunOptions& options);
+// What summary.json and series.csv hold is also handed back where the pointers are given.
+int RunCase(const RunOptions& options, RunSummary* summary_out = nullptr,
+            Series* series_out = nullptr);
 
 }  // namespace droplab

@@ -1,32 +1,31 @@
-// The meniscus in the tank (METHOD.md section 6) at the paper's resolution. The side walls have
-// the angle under test; the lid and floor are neutral (90 degrees), so that at 30 degrees the
-// water cannot reach the lid and wet it, and a drag of 150 / s removes the 30 to 40 ms slosh so
-// that 60 ms reach equilibrium. The last fifth of the run is averaged.
+// The meniscus in the tank (METHOD.md section 6) at the paper's resolution, as set up in
+// app/validation.cpp: neutral (90 degree) lid and floor, so that at 30 degrees the water cannot
+// reach the lid and wet it, and a drag of 150 / s against the 30 to 40 ms slosh.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "app/validation.h"
 #include "case_runner.h"
 
 namespace droplab {
 namespace {
 
-class Tank : public ::testing::TestWithParam<int> {};
+class Tank : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(Tank, WallRiseMatchesTheArc) {
-  const int angle = GetParam();
-  const std::string a = std::to_string(angle);
-  const test::CaseRun run = test::RunCaseFile(
-      "tank", {"walls.left.contact_angle=" + a, "walls.right.contact_angle=" + a,
-               "walls.top.contact_angle=90", "walls.bottom.contact_angle=90",
-               "damping.rate=150", "time.end=60e-3", "time.output_interval=1e-3"});
+  const ValidationRun& run = FindValidationRun(GetParam());
+  RunSummary s;
+  ASSERT_EQ(RunValidation(run, test::CasesDir(), test::TempOut(run.name), 0, s), 0) << s.message;
   for (const char* side : {"rise_left", "rise_right"}) {
-    const double measured = run.equilibrium.Get(side), expected = run.reference.Get(side);
+    const double measured = s.equilibrium.Get(side), expected = s.reference.Get(side);
     RecordProperty(side, std::to_string(measured));
     RecordProperty("reference", std::to_string(expected));
-    EXPECT_NEAR(measured, expected, 0.05 * std::abs(expected)) << side << " at " << angle << " degrees";
+    EXPECT_NEAR(measured, expected, 0.05 * std::abs(expected)) << side << ", " << run.name;
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Angles, Tank, ::testing::Values(30, 60, 120));
+INSTANTIATE_TEST_SUITE_P(Angles, Tank, ::testing::Values("tank_30", "tank_60", "tank_120"));
 
 }  // namespace
 }  // namespace droplab

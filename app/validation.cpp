@@ -1,0 +1,112 @@
+#include "validation.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "run_command.h"
+
+namespace droplab {
+
+const std::vector<ValidationRun>& ValidationRuns() {
+  static const std::vector<ValidationRun> runs = [] {
+    std::vector<ValidationRun> r;
+    for (int a : {30, 60, 120}) {
+      const std::string s = std::to_string(a);
+      r.push_back({"tank_" + s, "tank",
+                   {"walls.left.contact_angle=" + s, "walls.right.contact_angle=" + s,
+                    "walls.top.contact_angle=90", "walls.bottom.contact_angle=90",
+                    "damping.rate=150", "time.end=60e-3", "time.output_interval=1e-3"},
+                   {"rise_left", "rise_right", "level_centre"},
+                   "side walls at " + s + " deg, neutral lid and floor (so the water cannot wet the "
+                   "lid), drag 150/s against the 30-40 ms slosh, 60 ms, last fifth averaged"});
+    }
+    for (int a : {60, 90, 120}) {
+      const std::string s = std::to_string(a);
+      r.push_back({"wetting_" + s, "wetting",
+                   {"surface.contact_angle=" + s, "damping.rate=1e4", "time.end=0.6e-3",
+                    "diagnostics.equilibrium_fraction=0.25"},
+                   {"contact_length", "height", "angle_left", "angle_right"},
+                   "all walls at " + s + " deg, drag 1e4/s against the 0.23 ms ringing, 0.6 ms, "
+                   "last quarter averaged"});
+    }
+    return r;
+  }();
+  return runs;
+}
+
+const ValidationRun& FindValidationRun(const std::string& name) {
+  for (const ValidationRun& r : ValidationRuns())
+    if (r.name == name) return r;
+  throw std::invalid_argument("no validation run named " + name);
+}
+
+int RunValidation(const ValidationRun& run, const std::string& cases_dir, const std::string& out_dir,
+                  int threads, RunSummary& summary, Series* series) {
+  RunOptions opt;
+  opt.case_path = cases_dir + "/" + run.case_name + ".toml";
+  opt.overrides = run.overrides;
+  opt.out_dir = out_dir;
+  opt.threads = threads;
+  opt.progress = false;
+  return RunCase(opt, &summary, series);
+}
+
+int ValidateCommand(int argc, char** argv) {
+  std::string cases = "cases", out = "out/validate";
+  int threads = 0;
+  std::vector<const ValidationRun*> chosen;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--cases" && i + 1 < argc) cases = argv[++i];
+    else if (a == "--out" && i + 1 < argc) out = argv[++i];
+    else if (a == "--threads" && i + 1 < argc) threads = std::atoi(argv[++i]);
+    else {
+      try {
+        chosen.push_back(&FindValidationRun(a));
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "droplab validate: %s\n", e.what());
+        return 1;
+      }
+    }
+  }
+  if (chosen.empty())
+    for (const ValidationRun& r : ValidationRuns()) chosen.push_back(&r);
+
+  std::string accuracy =
+      "| run | quantity | measured | reference | error |\n| --- | --- | --- | --- | --- |\n";
+  std::string timing =
+      "| run | particles | steps | wall time (s) | particle-steps/s | threads |\n"
+      "| --- | --- | --- | --- | --- | --- |\n";
+  int worst = 0;
+  for (const ValidationRun* run : chosen) {
+    std::fprintf(stderr, "validate: %s ...\n", run->name.c_str());
+    RunSummary s;
+    const int code = RunValidation(*run, cases, out + "/" + run->name, threads, s);
+    if (code != 0) {
+      worst = code;
+      accuracy += "| " + run->name + " | (run failed: " + s.message + ") | | | |\n";
+      continue;
+    }
+    char row[256];
+    for (const std::string& q : run->compared) {
+      const double m = s.equilibrium.Get(q), ref = s.reference.Get(q);
+      const bool angle = q.rfind("angle", 0) == 0;
+      const double scale = angle ? 1.0 : 1e3;  // lengths in mm
+      const char* unit = angle ? "deg" : "mm";
+      std::snprintf(row, sizeof row, "| %s | %s (%s) | %.4g | %.4g | %+.1f %% |\n", run->name.c_str(),
+                    q.c_str(), unit, m * scale, ref * scale, 100 * (m - ref) / std::abs(ref));
+      accuracy += row;
+    }
+    int particles = 0;
+    for (const auto& [name, n] : s.particles) particles += n;
+    std::snprintf(row, sizeof row, "| %s | %d | %lld | %.1f | %.3g | %d |\n", run->name.c_str(),
+                  particles, s.steps, s.wall_time, s.particle_steps_per_second, s.threads);
+    timing += row;
+  }
+  std::printf("%s\n%s", accuracy.c_str(), timing.c_str());
+  return worst;
+}
+
+}  // namespace droplab

@@ -1,0 +1,3 @@
+add_executable(droplab_bench step_benchmark.cpp)
+target_link_libraries(droplab_bench PRIVATE droplab_app benchmark::benchmark)
+target_compile_definitions(droplab_bench PRIVATE DROPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

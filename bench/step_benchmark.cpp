@@ -1,0 +1,48 @@
+// Particle-steps per second of the wetting case with all physics on, at 1x, 4x and 16x the
+// paper's particle count (dx, dx/2, dx/4), on 1 thread and on all threads.
+//   build/bench/droplab_bench            (scripts/speed-table.sh turns it into README's table)
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include <limits>
+#include <string>
+
+#include "app/case_file.h"
+#include "engine/solver.h"
+
+namespace {
+
+void WettingStep(benchmark::State& bench) {
+  const int refine = static_cast<int>(bench.range(0));  // dx divided by this
+  const int threads = static_cast<int>(bench.range(1));
+  omp_set_num_threads(threads > 0 ? threads : omp_get_num_procs());
+  const std::string dx = std::to_string(5e-6 / refine);
+  droplab::Params p =
+      droplab::LoadCase(DROPLAB_SOURCE_DIR "/cases/wetting.toml", {"particles.dx=" + dx}).params;
+  droplab::Solver solver(p);
+  constexpr double kNoStop = std::numeric_limits<double>::infinity();
+  // Past the first touch of the drop, into the spreading that most of a run is made of.
+  for (int k = 0; k < 100; ++k) solver.Step(kNoStop);
+  for (auto _ : bench) {
+    if (auto err = solver.Step(kNoStop)) {
+      bench.SkipWithError(err->c_str());
+      break;
+    }
+  }
+  const double n = solver.state().size();
+  bench.counters["particles"] = n;
+  bench.counters["threads"] = omp_get_max_threads();
+  bench.counters["particle_steps_per_second"] =
+      benchmark::Counter(n * bench.iterations(), benchmark::Counter::kIsRate);
+}
+
+BENCHMARK(WettingStep)
+    ->ArgsProduct({{1, 2, 4}, {1, 0}})
+    ->ArgNames({"refine", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
+
+}  // namespace
+
+BENCHMARK_MAIN();
