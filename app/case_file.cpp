@@ -235,10 +235,10 @@ Params ReadParams(const std::string& file, const toml::table& root) {
   const TableReader surface = require_section("surface");
   p.sigma = surface.Positive("sigma", "N/m");
   const double angle = surface.Angle("contact_angle");
-  const std::string rule = surface.String("wall_colour", std::string("normal"));
-  if (rule == "contact_angle") p.wall_colour = WallColourRule::kAlongContactAngle;
-  else if (rule != "normal") Fail(file, surface.Node("wall_colour"), "surface.wall_colour", "expected \"normal\" or \"contact_angle\", got \"" + rule + "\"");
-  p.turned_depth_dx = surface.Number("turned_depth", 2 * p.h_over_dx);
+  const std::string rule = surface.String("wall_colour", std::string("contact_angle"));
+  if (rule == "normal") p.wall_colour = WallColourRule::kAlongNormal;
+  else if (rule != "contact_angle") Fail(file, surface.Node("wall_colour"), "surface.wall_colour", "expected \"normal\" or \"contact_angle\", got \"" + rule + "\"");
+  p.turned_depth_dx = surface.Number("turned_depth", 1.0);
   if (!(p.turned_depth_dx >= 0)) Fail(file, surface.Node("turned_depth"), "surface.turned_depth", "expected a number >= 0 (in dx)");
   p.main_phase = PhaseIndex(p.phases, file, surface.Node("main_phase"), "surface.main_phase", surface.String("main_phase"));
 

@@ -26,6 +26,21 @@ class CubicSpline2D {
     return 0.0;
   }
 
+  // W(r) and dW/dr / r in one go, for r > 0 (the pair loop's hot path).
+  void WAndGradFactor(double r, double& w, double& f) const {
+    const double q = r * inv_h_;
+    if (q < 1.0) {
+      w = norm_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+      f = norm_ * inv_h_ * inv_h_ * (-3.0 + 2.25 * q);
+    } else if (q < 2.0) {
+      const double t = 2.0 - q;
+      w = norm_ * 0.25 * t * t * t;
+      f = -norm_ * inv_h_ * 0.75 * t * t / r;
+    } else {
+      w = f = 0.0;
+    }
+  }
+
   // dW/dr; negative inside the support, zero at r = 0 and beyond 2h.
   double dWdr(double r) const {
     const double q = r * inv_h_;

@@ -146,10 +146,11 @@ bool NeighbourList::Update(const State& s, const CubicSpline2D& kernel, PairList
       const Vec2 d = grid_.Separation(xi, s.pos[j]);
       const double r2 = d.squaredNorm();
       if (r2 >= support2) continue;
-      const double r = std::sqrt(r2);
+      double w, f;
+      kernel.WAndGradFactor(std::sqrt(r2), w, f);
       pairs.j[k] = j;
-      pairs.w[k] = kernel.W(r);
-      pairs.grad[k] = r > 0 ? Vec2(d * (kernel.dWdr(r) / r)) : Vec2::Zero();
+      pairs.w[k] = w;
+      pairs.grad[k] = f * d;
       pairs.xij[k] = d;
       ++k;
     }

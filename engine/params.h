@@ -58,10 +58,11 @@ struct Params {
   std::vector<Phase> phases;
   int main_phase = 0;  // colour 1; every other phase has colour 0
   double sigma = 0;    // interfacial tension, N/m
-  WallColourRule wall_colour = WallColourRule::kAlongNormal;
+  WallColourRule wall_colour = WallColourRule::kAlongContactAngle;
   // Contact-line fluid particles closer than this to the wall surface get the turned normal
-  // (wall_adhesion.h); in units of dx. METHOD.md turns all within 2h (3 at h = 1.5 dx).
-  double turned_depth_dx = 3.0;
+  // (wall_adhesion.h); in units of dx. 1 turns the first fluid layer only; METHOD.md turns all
+  // within 2h (3 at h = 1.5 dx).
+  double turned_depth_dx = 1.0;
 
   double dx = 0;  // initial lattice spacing, m
   double h_over_dx = 1.5;

@@ -12,6 +12,13 @@ void AssignWallColour(const Params& p, const CellGrid& grid, State& s) {
     const int f = grid.NearestFluid(s, x);
     return f >= 0 ? s.colour[f] : -1.0;  // -1: no fluid there
   };
+  // The shifted probes read the smoothed colour of the last step, not the particle's own: a
+  // stray main-phase particle on the wall would otherwise be widened into the wall, draw more
+  // liquid after it and grow into a film (the 30 degree tank climbs past 1.2 mm that way).
+  const auto smooth_colour_at = [&](const Vec2& x) {
+    const int f = grid.NearestFluid(s, x);
+    return f >= 0 ? (s.cbar[f] >= 0.5 ? 1.0 : 0.0) : -1.0;
+  };
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < nw; ++k) {
     const Vec2& probe = s.wall_probe[k];
@@ -22,7 +29,7 @@ void AssignWallColour(const Params& p, const CellGrid& grid, State& s) {
       const double depth = (x - probe).norm() - 0.5 * p.dx;
       const double shift = depth * std::abs(s.wall_cos[k]) / s.wall_sin[k];
       const Vec2 t(-s.wall_normal[k].y(), s.wall_normal[k].x());
-      const double a = colour_at(probe + shift * t), b = colour_at(probe - shift * t);
+      const double a = smooth_colour_at(probe + shift * t), b = smooth_colour_at(probe - shift * t);
       const double known_a = a >= 0 ? a : straight, known_b = b >= 0 ? b : straight;
       c = s.wall_cos[k] > 0 ? std::max(known_a, known_b) : std::min(known_a, known_b);
     }

@@ -1,15 +1,26 @@
 #pragma once
 // Wall adhesion: the contact-angle boundary condition of Qiang, Liu & Chen 2012, built on
 // Brackbill, Kothe & Zemach 1992 (METHOD.md section 3).
-// 1. Wall colour: each wall particle copies the colour of the fluid particle nearest to the point
-//    of the first fluid layer in front of it (its probe), every step, so that at the contact line
-//    grad cbar lies along the wall instead of pointing into it.
+// 1. Wall colour, every step. The paper's rule (WallColourRule::kAlongNormal): each wall
+//    particle copies the colour of the fluid particle nearest to the point of the first fluid
+//    layer in front of it (its probe), so that at the contact line grad cbar lies along the wall
+//    instead of pointing into it. That continues the interface into the wall at 90 degrees, and
+//    within 2h of the wall the computed normals then lean towards 90 whatever theta is.
+//    kAlongContactAngle (the default) continues the interface into the wall at theta instead: a
+//    particle at depth d below the wall surface is main phase where the main phase's footprint
+//    on the first fluid layer, widened by d cot(theta) to both sides (theta < 90) or narrowed by
+//    it (theta > 90), covers its probe. It reads the colour at the probe shifted by
+//    +-d cot(theta) along the wall and takes the larger (theta < 90) or smaller of the two.
 // 2. Contact-line particles are fluid particles with a reliable normal and a wall particle within
 //    the kernel support; the wall particles that take part in their curvature are exactly those
 //    with a reliable normal within the support of a contact-line particle. Both get
 //      nhat = nhat_w cos(theta) + nhat_t sin(theta),  nhat_t = unit(n - (n . nhat_w) nhat_w),
 //    nhat_w pointing into the wall, theta measured through the main phase, and keep |n|.
 //    A fluid particle takes nhat_w and theta from its nearest wall particle.
+//    Only the contact-line particles closer than Params::turned_depth_dx to the wall surface are
+//    turned (default: the first fluid layer). METHOD.md turns all within 2h; that leaves the
+//    interface within 2h of the wall without curvature of its own (every normal there is the
+//    same), and it lies there as if the angle were 90 degrees.
 #include "neighbours.h"
 #include "params.h"
 #include "state.h"

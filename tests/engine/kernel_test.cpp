@@ -57,6 +57,12 @@ TEST(Kernel, DerivativeMatchesFiniteDifference) {
     const double fd = (k.W(r + e) - k.W(r - e)) / (2 * e);
     EXPECT_NEAR(k.dWdr(r), fd, 1e-6 * std::abs(k.W(0))) << "r = " << r;
   }
+  for (double r = 0.01; r < 1.5; r += 0.01) {
+    double w, f;
+    k.WAndGradFactor(r, w, f);
+    EXPECT_DOUBLE_EQ(w, k.W(r));
+    EXPECT_NEAR(f * r, k.dWdr(r), 1e-12 * std::abs(k.dWdr(0.5)));
+  }
   EXPECT_EQ(k.W(1.4), 0.0);
   EXPECT_EQ(k.dWdr(1.4), 0.0);
 }
