@@ -43,7 +43,7 @@ int RunCase(const RunOptions& opt, RunSummary* summary_out, Series* series_out) 
       if (s.time >= c.params.t_end)
         throw CaseError(opt.restart + ": the state is at t = " + std::to_string(s.time) +
                         " s, not before time.end = " + std::to_string(c.params.t_end) + " s");
-      solver = std::make_unique<Solver>(c.params, std::move(s));
+      solver = std::make_unique<Solver>(c.params, std::move(s), /*resume=*/true);
     } else {
       solver = std::make_unique<Solver>(c.params);
     }

@@ -8,16 +8,20 @@
 #include "outputs.h"
 
 namespace droplab {
+namespace {
+constexpr const char* kHeader = "x,y,vx,vy,rho,phase,ax,ay,cbar";
+}  // namespace
 
 void WriteStateFile(const std::string& path, const Params& p, const State& s) {
   std::string text = "# DropLab state, version 1\n";
   char buf[256];
-  std::snprintf(buf, sizeof buf, "# time %.17g\n# step %lld\nx,y,vx,vy,rho,phase\n", s.time,
-                static_cast<long long>(s.step));
+  std::snprintf(buf, sizeof buf, "# time %.17g\n# step %lld\n%s\n", s.time,
+                static_cast<long long>(s.step), kHeader);
   text += buf;
   for (int i = 0; i < s.n_fluid; ++i) {
-    std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%.17g,%.17g,%s\n", s.pos[i].x(), s.pos[i].y(),
-                  s.vel[i].x(), s.vel[i].y(), s.rho[i], p.phases[s.phase[i]].name.c_str());
+    std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g,%.17g,%.17g\n",
+                  s.pos[i].x(), s.pos[i].y(), s.vel[i].x(), s.vel[i].y(), s.rho[i],
+                  p.phases[s.phase[i]].name.c_str(), s.accel[i].x(), s.accel[i].y(), s.cbar[i]);
     text += buf;
   }
   WriteFileAtomically(path, text);
@@ -27,8 +31,8 @@ State ReadStateFile(const std::string& path, const Params& p) {
   std::ifstream in(path);
   if (!in) throw CaseError(path + ": cannot open the state file");
   struct Row {
-    Vec2 x, v;
-    double rho;
+    Vec2 x, v, a;
+    double rho, cbar;
     int phase;
   };
   std::vector<Row> rows;
@@ -48,22 +52,24 @@ State ReadStateFile(const std::string& path, const Params& p) {
       continue;
     }
     if (!have_header) {
-      if (line != "x,y,vx,vy,rho,phase") throw CaseError(where + "expected the header x,y,vx,vy,rho,phase");
+      if (line != kHeader) throw CaseError(where + "expected the header " + kHeader);
       have_header = true;
       continue;
     }
     std::istringstream r(line);
-    std::string f[6];
+    std::string f[10];
     int k = 0;
-    while (k < 6 && std::getline(r, f[k], ',')) ++k;
-    if (k != 6) throw CaseError(where + "expected 6 comma-separated values");
+    while (k < 10 && std::getline(r, f[k], ',')) ++k;
+    if (k != 9) throw CaseError(where + "expected 9 comma-separated values");
     Row row;
     try {
       row.x = Vec2(std::stod(f[0]), std::stod(f[1]));
       row.v = Vec2(std::stod(f[2]), std::stod(f[3]));
       row.rho = std::stod(f[4]);
+      row.a = Vec2(std::stod(f[6]), std::stod(f[7]));
+      row.cbar = std::stod(f[8]);
     } catch (const std::exception&) {
-      throw CaseError(where + "expected numbers in the first five columns");
+      throw CaseError(where + "expected numbers in every column but phase");
     }
     row.phase = -1;
     for (size_t q = 0; q < p.phases.size(); ++q)
@@ -89,6 +95,8 @@ State ReadStateFile(const std::string& path, const Params& p) {
     s.mass[i] = ph.rest_density * p.dx * p.dx;
     s.volume[i] = s.mass[i] / s.rho[i];
     s.colour[i] = rows[i].phase == p.main_phase ? 1.0 : 0.0;
+    s.accel[i] = rows[i].a;
+    s.cbar[i] = rows[i].cbar;
   }
   for (int k = 0; k < walls.n_wall(); ++k) {
     const int i = nf + k, w = walls.n_fluid + k;

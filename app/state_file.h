@@ -4,9 +4,9 @@
 //   # DropLab state, version 1
 //   # time <simulated time, s>
 //   # step <steps taken>
-//   x,y,vx,vy,rho,phase          (SI units; phase by name)
-//   one row per fluid particle, 17 significant digits (a restart continues the run closely,
-//   not bit for bit: forces are re-evaluated from the stored full-step velocities)
+//   x,y,vx,vy,rho,phase,ax,ay,cbar   (SI units; phase by name)
+//   one row per fluid particle, 17 significant digits. With the acceleration and smoothed
+//   colour the next step starts from, a restart continues the run bit for bit.
 // Wall particles are not stored: they never move, and are rebuilt from the case.
 #include <string>
 

@@ -114,6 +114,9 @@ void NeighbourList::Rebuild(const State& s) {
     grid_.ForEachWithin(s.pos, s.pos[i], reach, [&](int j, const Vec2&, double) {
       if (j != i) cand_[k++] = j;
     });
+    // Ascending index: the pair order then does not depend on when the lists were rebuilt, so
+    // a restarted run sums in the same order as the run it continues.
+    std::sort(cand_.begin() + cand_offset_[i], cand_.begin() + k);
   }
   built_at_ = s.pos;
   ++rebuilds_;

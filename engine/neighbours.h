@@ -1,13 +1,13 @@
 #pragma once
 // Neighbour search in two levels, both linear in the particle count.
 // 1. A uniform cell list with cells of at least 2h + skin gives each particle its candidates:
-//    every particle within 2h + skin, in a fixed order (cells row by row, particles by index).
+//    every particle within 2h + skin, in ascending index.
 //    It is rebuilt only when some particle has moved more than skin / 2 since the last build,
 //    so no pair within 2h can be missing from the candidates in between.
 // 2. Every step, the pair list keeps the candidates within 2h, with the kernel value and
 //    gradient of each pair: the later passes read these instead of recomputing distances.
-// Each particle sums its own list in that order, so results do not depend on the number of
-// threads; when the candidates are rebuilt depends on positions only.
+// Each particle sums its own list in that order, so results depend neither on the number of
+// threads nor on when the candidates were last rebuilt.
 #include <vector>
 
 #include "kernel.h"

@@ -46,7 +46,7 @@ double Profile::Total() const {
 
 Solver::Solver(Params params) : Solver(params, BuildInitialState(params)) {}
 
-Solver::Solver(Params params, State initial)
+Solver::Solver(Params params, State initial, bool resume)
     : params_(std::move(params)),
       kernel_(params_.h()),
       neighbours_(params_, kernel_.support()),
@@ -54,7 +54,16 @@ Solver::Solver(Params params, State initial)
       event_done_(params_.events.size(), false) {
   for (size_t e = 0; e < params_.events.size(); ++e)
     event_done_[e] = params_.events[e].time < state_.time;
-  Evaluate(0.0);
+  if (resume) {
+    // The stored accelerations and smoothed colour are those the next step starts from; only
+    // the neighbours (for diagnostics) and the volumes are rebuilt.
+    neighbours_.Update(state_, kernel_, pairs_);
+    EquationOfState(params_, state_);
+  } else {
+    // Twice: the wall colour reads the smoothed colour of the evaluation before it.
+    Evaluate(0.0);
+    Evaluate(0.0);
+  }
   limits_ = ComputeStepLimits(params_, state_);
 }
 

@@ -45,7 +45,10 @@ inline constexpr double kMaxDensityError = 0.10;
 class Solver {
  public:
   explicit Solver(Params params);
-  Solver(Params params, State initial);  // a restart
+  // Starts from `initial`. With `resume`, the state is one a solver left (a restart file with
+  // accelerations and smoothed colour), and the run continues exactly as that solver would
+  // have; without, forces are evaluated from it as from a fresh start.
+  Solver(Params params, State initial, bool resume = false);
 
   // Advances one step, never past `stop` (a time the caller wants to land on exactly).
   // Returns an error message when the run blew up.

@@ -65,23 +65,15 @@ std::vector<std::pair<double, double>> Positions(const fs::path& p) {
   return xy;
 }
 
-TEST(Run, RestartContinuesTheRun) {
+TEST(Run, RestartContinuesBitForBit) {
   const fs::path whole = Fresh("whole"), first = Fresh("first"), second = Fresh("second");
   ASSERT_EQ(RunWetting(whole.string(), 2, {"time.end=20e-6", "time.output_interval=10e-6"}), 0);
   ASSERT_EQ(RunWetting(first.string(), 2, {"time.end=10e-6", "time.output_interval=10e-6"}), 0);
   ASSERT_EQ(RunWetting(second.string(), 2, {"time.end=20e-6", "time.output_interval=10e-6"},
                 (first / "state.csv").string()),
             0);
-  // Not bit for bit: the restart evaluates forces from full-step velocities (the running solver
-  // kept half-step ones) and rebuilds its neighbour candidates at another step. The runs must
-  // agree to far below a particle spacing (5e-6 m) all the same.
-  const auto a = Positions(whole / "state.csv"), b = Positions(second / "state.csv");
-  ASSERT_EQ(a.size(), b.size());
-  ASSERT_EQ(a.size(), 5100u);
-  double worst = 0;
-  for (size_t i = 0; i < a.size(); ++i)
-    worst = std::max(worst, std::hypot(a[i].first - b[i].first, a[i].second - b[i].second));
-  EXPECT_LT(worst, 1e-3 * 5e-6);
+  EXPECT_EQ(Slurp(whole / "state.csv"), Slurp(second / "state.csv"));
+  EXPECT_EQ(Positions(whole / "state.csv").size(), 5100u);
 }
 
 TEST(Run, BlowUpStopsWithTimeAndStepAndLeavesValidFiles) {
