@@ -149,6 +149,7 @@ int RunCase(const RunOptions& opt, RunSummary* summary_out, Series* series_out) 
     std::fprintf(stderr, "droplab: %s: the run blew up: %s\n", c.name.c_str(), message.c_str());
     return 3;
   }
+  if (!opt.progress) return status == "interrupted" ? 130 : 0;
   std::fprintf(stderr, "%s: %lld steps in %.1f s (%.3g particle-steps/s on %d threads)%s\n",
                c.name.c_str(), summary.steps, summary.wall_time, summary.particle_steps_per_second,
                summary.threads, status == "interrupted" ? ", interrupted" : "");

@@ -13,7 +13,7 @@ struct RunOptions {
   std::string out_dir;  // default: out/<case name>
   int threads = 0;      // 0: OpenMP's default
   std::string restart;
-  bool progress = true;
+  bool progress = true;  // progress, the closing line and the paths written; off: silent
 };
 
 // Exit codes: 0 done, 1 bad input (nothing written), 3 the run blew up, 130 interrupted.

@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -16,9 +17,10 @@ void WettingStep(benchmark::State& bench) {
   const int refine = static_cast<int>(bench.range(0));  // dx divided by this
   const int threads = static_cast<int>(bench.range(1));
   omp_set_num_threads(threads > 0 ? threads : omp_get_num_procs());
-  const std::string dx = std::to_string(5e-6 / refine);
+  char dx[32];
+  std::snprintf(dx, sizeof dx, "%.17g", 5e-6 / refine);
   droplab::Params p =
-      droplab::LoadCase(DROPLAB_SOURCE_DIR "/cases/wetting.toml", {"particles.dx=" + dx}).params;
+      droplab::LoadCase(DROPLAB_SOURCE_DIR "/cases/wetting.toml", {std::string("particles.dx=") + dx}).params;
   droplab::Solver solver(p);
   constexpr double kNoStop = std::numeric_limits<double>::infinity();
   // Past the first touch of the drop, into the spreading that most of a run is made of.

@@ -5,19 +5,28 @@
 
 namespace droplab {
 
-void AssignWallColour(const Params& p, const CellGrid& grid, State& s) {
+void AssignWallColour(const Params& p, const CubicSpline2D& kernel, const CellGrid& grid,
+                      State& s) {
   const int nw = s.n_wall();
   const bool along_angle = p.wall_colour == WallColourRule::kAlongContactAngle;
   const auto colour_at = [&](const Vec2& x) {
     const int f = grid.NearestFluid(s, x);
     return f >= 0 ? s.colour[f] : -1.0;  // -1: no fluid there
   };
-  // The shifted probes read the smoothed colour of the last step, not the particle's own: a
-  // stray main-phase particle on the wall would otherwise be widened into the wall, draw more
-  // liquid after it and grow into a film (the 30 degree tank climbs past 1.2 mm that way).
+  // The shifted probes read the smoothed colour of the last step, interpolated at the probe and
+  // cut at 0.5, not the colour of the nearest particle: that places the contact line between
+  // particles, and a stray main-phase particle on the wall is not widened into the wall, where
+  // it would draw more liquid after it and grow into a film (the 30 degree tank climbs past
+  // 1.2 mm that way).
   const auto smooth_colour_at = [&](const Vec2& x) {
-    const int f = grid.NearestFluid(s, x);
-    return f >= 0 ? (s.cbar[f] >= 0.5 ? 1.0 : 0.0) : -1.0;
+    double num = 0, den = 0;
+    grid.ForEachNear(s.pos, x, [&](int j, const Vec2&, double r2) {
+      if (s.is_wall(j)) return;
+      const double w = kernel.W(std::sqrt(r2));
+      num += w * s.cbar[j];
+      den += w;
+    });
+    return den > 0 ? (num >= 0.5 * den ? 1.0 : 0.0) : -1.0;
   };
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < nw; ++k) {

@@ -9,8 +9,9 @@
 //    kAlongContactAngle (the default) continues the interface into the wall at theta instead: a
 //    particle at depth d below the wall surface is main phase where the main phase's footprint
 //    on the first fluid layer, widened by d cot(theta) to both sides (theta < 90) or narrowed by
-//    it (theta > 90), covers its probe. It reads the colour at the probe shifted by
-//    +-d cot(theta) along the wall and takes the larger (theta < 90) or smaller of the two.
+//    it (theta > 90), covers its probe. It reads the smoothed colour of the last step at the
+//    probe shifted by +-d cot(theta) along the wall, cut at 0.5, and takes the larger
+//    (theta < 90) or smaller of the two.
 // 2. Contact-line particles are fluid particles with a reliable normal and a wall particle within
 //    the kernel support; the wall particles that take part in their curvature are exactly those
 //    with a reliable normal within the support of a contact-line particle. Both get
@@ -21,13 +22,15 @@
 //    turned (default: the first fluid layer). METHOD.md turns all within 2h; that leaves the
 //    interface within 2h of the wall without curvature of its own (every normal there is the
 //    same), and it lies there as if the angle were 90 degrees.
+#include "kernel.h"
 #include "neighbours.h"
 #include "params.h"
 #include "state.h"
 
 namespace droplab {
 
-void AssignWallColour(const Params& params, const CellGrid& grid, State& state);
+void AssignWallColour(const Params& params, const CubicSpline2D& kernel, const CellGrid& grid,
+                      State& state);
 
 // Turns the normal n to the contact angle; returns n unchanged where n is parallel to nhat_w
 // (no in-wall direction to turn towards) or zero.

@@ -25,11 +25,13 @@ TEST_P(Tank, WallRiseMatchesTheArc) {
   }
 }
 
+INSTANTIATE_TEST_SUITE_P(Angles, Tank, ::testing::Values("tank_60"));
 // Known to miss the 5 % target, so not run by default (run them with
 // --gtest_also_run_disabled_tests; README's accuracy table has the numbers). Measured
-// 2026-12-13: rise -8.2 % at 30, -5.5 % at 60, -6.3 % at 120 degrees; centre level within 2 %.
-// The interface is flattened within about one spacing of the wall: see engine/wall_adhesion.h.
-INSTANTIATE_TEST_SUITE_P(DISABLED_Angles, Tank, ::testing::Values("tank_30", "tank_60", "tank_120"));
+// 2026-12-13: at 120 degrees the depression is 6.3 % short (the interface is flattened within
+// about one spacing of the wall); at 30 degrees the water sits near the answer for 20 ms, then
+// creeps up one wall as a film (+18 % and climbing at 60 ms).
+INSTANTIATE_TEST_SUITE_P(DISABLED_Angles, Tank, ::testing::Values("tank_30", "tank_120"));
 
 }  // namespace
 }  // namespace droplab

@@ -23,10 +23,7 @@ TEST_P(Wetting, ContactLengthMatchesTheCap) {
   EXPECT_NEAR(measured, expected, 0.05 * expected) << run.name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Angles, Wetting, ::testing::Values("wetting_60", "wetting_90"));
-// Known to miss the 5 % target, so not run by default (--gtest_also_run_disabled_tests runs
-// it): measured +5.5 % on 2026-12-13, the fitted apparent angle 117 degrees.
-INSTANTIATE_TEST_SUITE_P(DISABLED_Obtuse, Wetting, ::testing::Values("wetting_120"));
+INSTANTIATE_TEST_SUITE_P(Angles, Wetting, ::testing::Values("wetting_60", "wetting_90", "wetting_120"));
 
 }  // namespace
 }  // namespace droplab
