@@ -5,6 +5,7 @@
 #include <string>
 
 #include "parameter_table.h"
+#include "record_command.h"
 #include "run_command.h"
 #include "validation.h"
 
@@ -15,6 +16,11 @@ constexpr const char* kUsage =
     "  droplab run CASE [--set KEY=VALUE]... [--out DIR] [--threads N] [--restart STATE]\n"
     "      run a case file (cases/*.toml); writes DIR/series.csv, summary.json, state.csv\n"
     "      (DIR defaults to out/<case name>)\n"
+    "  droplab record CASE [--set KEY=VALUE]... [--mode MODE] [--overlay LIST] [--png DIR]\n"
+    "                 [--mp4 FILE] [--fps N] [--frame-dt SECONDS] [--size WxH]\n"
+    "                 [--zoom X0,Y0,X1,Y1] [--threads N]\n"
+    "      run a case and film it (modes: phase normal curvature pressure speed colour density;\n"
+    "      overlays: interface normals forces velocity caption; default out/<case>/<case>.mp4)\n"
     "  droplab validate [--cases DIR] [--out DIR] [--threads N] [NAME...]\n"
     "      run the validation runs (tank_30 ... wetting_120) and print the accuracy table\n"
     "  droplab keys\n"
@@ -67,6 +73,7 @@ int main(int argc, char** argv) {
   if (argc < 2) return Usage("no command");
   const std::string cmd = argv[1];
   if (cmd == "run") return Run(argc, argv);
+  if (cmd == "record") return droplab::RecordCommand(argc, argv);
   if (cmd == "validate") return droplab::ValidateCommand(argc, argv);
   if (cmd == "keys") {
     std::fputs(droplab::CaseKeysMarkdown().c_str(), stdout);

@@ -10,6 +10,11 @@ Snapshot TakeSnapshot(const Solver& solver) {
   snap.step = s.step;
   snap.n_fluid = s.n_fluid;
   snap.dx = p.dx;
+  snap.h = p.h();
+  for (const Phase& ph : p.phases) {
+    snap.phase_names.push_back(ph.name);
+    snap.rest_density.push_back(ph.rest_density);
+  }
   snap.domain_min = p.domain_min;
   snap.domain_max = p.domain_max;
   snap.pos = s.pos;

@@ -3,6 +3,7 @@
 // copy of a few arrays, so the solver stops only for that long. Nothing here refers back to
 // the solver.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "params.h"
@@ -14,8 +15,10 @@ struct Snapshot {
   double time = 0;
   std::int64_t step = 0;
   int n_fluid = 0;
-  double dx = 0;
+  double dx = 0, h = 0;
   Vec2 domain_min = Vec2::Zero(), domain_max = Vec2::Zero();
+  std::vector<std::string> phase_names;
+  std::vector<double> rest_density;  // by phase
   std::vector<Vec2> pos, vel, normal, accel_surface;
   std::vector<double> pressure, rho, cbar, curvature;
   std::vector<int> phase;           // -1 for wall particles

@@ -20,3 +20,6 @@ droplab_test(engine_interface_tests engine/curvature_test.cpp engine/laplace_tes
 droplab_test(engine_case_tests engine/tank_test.cpp engine/wetting_test.cpp
   engine/shear_test.cpp)
 droplab_test(app_tests app/case_file_test.cpp app/run_test.cpp)
+droplab_test(render_tests render/renderer_test.cpp render/video_test.cpp)
+target_link_libraries(render_tests PRIVATE PkgConfig::STB PkgConfig::AVCODEC PkgConfig::AVFORMAT
+  PkgConfig::AVUTIL)

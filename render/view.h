@@ -1,0 +1,38 @@
+#pragma once
+// What a frame shows: size, colour mode, overlays, the part of the domain, the caption.
+#include <array>
+#include <optional>
+#include <string>
+
+namespace droplab {
+
+enum class ColourMode { kPhase, kNormal, kCurvature, kPressure, kSpeed, kColour, kDensity };
+inline constexpr std::array<const char*, 7> kColourModeNames = {
+    "phase", "normal", "curvature", "pressure", "speed", "colour", "density"};
+
+enum Overlay { kOverlayInterface, kOverlayNormals, kOverlayForces, kOverlayVelocity,
+               kOverlayCaption, kOverlayCount };
+inline constexpr std::array<const char*, kOverlayCount> kOverlayNames = {
+    "interface", "normals", "forces", "velocity", "caption"};
+
+struct WorldRect {
+  double x0, y0, x1, y1;  // m
+};
+
+struct View {
+  int width = 1280, height = 720;  // pixels
+  ColourMode mode = ColourMode::kPhase;
+  std::array<bool, kOverlayCount> overlays{};
+  std::optional<WorldRect> zoom;  // default: the whole domain with its walls
+  std::string case_name;          // for the caption
+  double contact_angle_deg = 0;   // for the caption; 0 leaves it out
+  // Curvature colour range, +-1/m; 0 means +-1 / (10 dx), a radius of ten particles.
+  double curvature_range = 0;
+  double density_range = 0.01;  // +- this relative density error
+};
+
+bool ParseColourMode(const std::string& name, ColourMode& mode);
+// A comma-separated list of overlay names; false (and the bad name) on an unknown one.
+bool ParseOverlays(const std::string& list, std::array<bool, kOverlayCount>& on, std::string& bad);
+
+}  // namespace droplab

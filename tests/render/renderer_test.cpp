@@ -1,0 +1,167 @@
+// The renderer on synthetic snapshots: colours at particle centres, orientation, colour maps,
+// the interface overlay, and identical bytes for the same snapshot.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <numbers>
+
+#include "render/colour_maps.h"
+#include "render/field_sampler.h"
+#include "render/frame_renderer.h"
+
+namespace droplab {
+namespace {
+
+// A 40 x 20 lattice of particles, dx = 1, phase 0 left half and phase 1 right half, one wall
+// row below.
+Snapshot Lattice() {
+  Snapshot s;
+  s.dx = 1.0;
+  s.h = 1.5;
+  s.domain_min = Vec2(0, 0);
+  s.domain_max = Vec2(40, 20);
+  s.phase_names = {"water", "oil"};
+  s.rest_density = {1000, 819};
+  for (int j = 0; j < 20; ++j)
+    for (int i = 0; i < 40; ++i) {
+      s.pos.emplace_back(i + 0.5, j + 0.5);
+      s.phase.push_back(i < 20 ? 0 : 1);
+    }
+  s.n_fluid = static_cast<int>(s.pos.size());
+  for (int i = 0; i < 40; ++i) {
+    s.pos.emplace_back(i + 0.5, -0.5);
+    s.phase.push_back(-1);
+  }
+  const int n = static_cast<int>(s.pos.size());
+  s.vel.assign(n, Vec2::Zero());
+  s.normal.assign(n, Vec2::Zero());
+  s.accel_surface.assign(n, Vec2::Zero());
+  s.pressure.assign(n, 0);
+  s.rho.assign(n, 1000);
+  s.cbar.assign(n, 0);
+  s.curvature.assign(n, 0);
+  s.reliable.assign(n, 0);
+  s.wall.assign(n, 0);
+  for (int i = s.n_fluid; i < n; ++i) s.wall[i] = 1;
+  for (int i = 0; i < s.n_fluid; ++i) s.cbar[i] = s.phase[i] == 1 ? 1.0 : 0.0;
+  return s;
+}
+
+Rgb PixelAt(const Frame& f, const Vec2& p) {
+  const int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
+  const std::uint8_t* q = &f.rgba[(static_cast<size_t>(y) * f.width + x) * 4];
+  return {q[0], q[1], q[2]};
+}
+
+std::unique_ptr<FrameRenderer> MakeRenderer(int w, int h) {
+  std::string error;
+  auto r = FrameRenderer::Create(w, h, &error);
+  EXPECT_TRUE(r) << error;
+  return r;
+}
+
+TEST(Renderer, PhaseColoursLandWhereTheParticlesAre) {
+  const Snapshot s = Lattice();
+  View v;
+  v.width = 420;
+  v.height = 240;
+  auto r = MakeRenderer(v.width, v.height);
+  ASSERT_TRUE(r);
+  const Frame f = r->Render(s, v);
+  const Camera cam = FitCamera(s, v);
+  // Water at the left, oil at the right: a mirrored or flipped camera would swap these.
+  EXPECT_EQ(PixelAt(f, cam.ToPixel({2.5, 15.5})), PhaseColour(0));
+  EXPECT_EQ(PixelAt(f, cam.ToPixel({37.5, 15.5})), PhaseColour(1));
+  // The wall row is at the bottom of the picture.
+  const Vec2 wall = cam.ToPixel({10.5, -0.5});
+  EXPECT_EQ(PixelAt(f, wall), kWallGrey);
+  EXPECT_GT(wall.y(), cam.ToPixel({10.5, 19.5}).y());
+  // The domain is 40 x 21 with walls, wider than tall: letterboxed above and below.
+  EXPECT_EQ(PixelAt(f, {210, 1}), kBackground);
+  EXPECT_EQ(PixelAt(f, {210, 238}), kBackground);
+}
+
+TEST(Renderer, NormalModeHueFollowsTheDirection) {
+  Snapshot s = Lattice();
+  const double angles[] = {0.0, 0.5 * std::numbers::pi, std::numbers::pi, -0.5 * std::numbers::pi};
+  const Vec2 where[] = {{5.5, 5.5}, {15.5, 5.5}, {25.5, 5.5}, {35.5, 5.5}};
+  for (int k = 0; k < 4; ++k) {
+    const int i = static_cast<int>(where[k].y()) * 40 + static_cast<int>(where[k].x());
+    s.normal[i] = 100 * Vec2(std::cos(angles[k]), std::sin(angles[k]));
+    s.reliable[i] = 1;
+  }
+  View v;
+  v.mode = ColourMode::kNormal;
+  v.width = 420;
+  v.height = 240;
+  auto r = MakeRenderer(v.width, v.height);
+  ASSERT_TRUE(r);
+  const Frame f = r->Render(s, v);
+  const Camera cam = FitCamera(s, v);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(PixelAt(f, cam.ToPixel(where[k])), Cyclic(angles[k])) << k;
+  EXPECT_EQ(PixelAt(f, cam.ToPixel({10.5, 10.5})), kDimmed);  // no reliable normal
+}
+
+TEST(Renderer, CurvatureMapsAKnownValueToItsColourBarColour) {
+  Snapshot s = Lattice();
+  const int i = 10 * 40 + 30;
+  View v;
+  v.mode = ColourMode::kCurvature;
+  v.curvature_range = 2.0;
+  s.curvature[i] = 1.0;  // half the range: three quarters up the bar
+  v.width = 420;
+  v.height = 240;
+  auto r = MakeRenderer(v.width, v.height);
+  ASSERT_TRUE(r);
+  const Frame f = r->Render(s, v);
+  const Camera cam = FitCamera(s, v);
+  EXPECT_EQ(PixelAt(f, cam.ToPixel(s.pos[i])), Diverging(0.5));
+  // The bar: 20 % to 80 % of the height at the right; t = 0.75 is at 35 % from the top.
+  const Rgb bar = PixelAt(f, {v.width - 120 + 24.0, 0.2 * v.height + 0.25 * 0.6 * v.height});
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(bar[c], Diverging(0.5)[c], 4) << c;
+}
+
+TEST(Renderer, InterfaceOfADiscIsAClosedLineAtItsRadius) {
+  // A disc of the main phase, radius 12, smoothed colour from the SPH sum on the lattice.
+  Snapshot s = Lattice();
+  const Vec2 c(20, 10);
+  const double R = 7;
+  for (int i = 0; i < s.n_fluid; ++i) s.phase[i] = (s.pos[i] - c).norm() < R ? 1 : 0;
+  const CubicSpline2D k(s.h);
+  for (int i = 0; i < s.n_fluid; ++i) {
+    double sum = 0;
+    for (int j = 0; j < s.n_fluid; ++j) sum += (s.phase[j] == 1) * k.W((s.pos[i] - s.pos[j]).norm());
+    s.cbar[i] = sum;
+  }
+  const FieldSampler field(s);
+  const auto segs = InterfaceSegments(field, {5, 0}, {35, 20}, 0.5);
+  ASSERT_GT(segs.size(), 40u);
+  double worst = 0;
+  for (const auto& [a, b] : segs) worst = std::max({worst, std::abs((a - c).norm() - R), std::abs((b - c).norm() - R)});
+  // Within one particle spacing (a pixel at one pixel per spacing) of the lattice disc's radius.
+  EXPECT_LT(worst, 1.0);
+  // Closed: every end point is shared by exactly two segments.
+  std::map<std::pair<long, long>, int> ends;
+  for (const auto& [a, b] : segs)
+    for (const Vec2& p : {a, b}) ++ends[{std::lround(p.x() * 1e6), std::lround(p.y() * 1e6)}];
+  for (const auto& [p, n] : ends) EXPECT_EQ(n, 2);
+}
+
+TEST(Renderer, SameSnapshotSameBytes) {
+  const Snapshot s = Lattice();
+  View v;
+  v.width = 320;
+  v.height = 160;
+  v.overlays[kOverlayCaption] = v.overlays[kOverlayInterface] = true;
+  v.case_name = "lattice";
+  auto r = MakeRenderer(v.width, v.height);
+  ASSERT_TRUE(r);
+  const Frame a = r->Render(s, v), b = r->Render(s, v);
+  EXPECT_EQ(a.rgba, b.rgba);
+  auto r2 = MakeRenderer(v.width, v.height);
+  EXPECT_EQ(a.rgba, r2->Render(s, v).rgba);
+}
+
+}  // namespace
+}  // namespace droplab
