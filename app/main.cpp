@@ -1,4 +1,6 @@
 // droplab: the command line. See README.md for every command.
+#include <malloc.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -70,6 +72,9 @@ int Run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // llvmpipe allocates and frees large buffers every frame; keeping them off mmap halves the
+  // frame time at 100k particles (shared/notes/osmesa-imgui-ffmpeg.md).
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
   if (argc < 2) return Usage("no command");
   const std::string cmd = argv[1];
   if (cmd == "run") return Run(argc, argv);

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# The default job: builds DropLab if needed and runs the wetting case (an oil drop spreading on a
-# wall at 60 degrees), writing out/wetting/.
+# The default job: builds DropLab if needed, then films the wetting case (an oil drop spreading
+# on a wall at 60 degrees; phase colours, the interface line and a caption) to
+# out/wetting/wetting.mp4, 120 frames at 30 per second.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
-echo "Running cases/wetting.toml; outputs:" >&2
-build/app/droplab run cases/wetting.toml --out out/wetting
+echo "Filming cases/wetting.toml; the movie:" >&2
+build/app/droplab record cases/wetting.toml --overlay interface,caption --mp4 out/wetting/wetting.mp4

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Regenerates the measured tables in README.md and the key reference in cases/README.md from
-# real runs on this machine:
-#   accuracy and run times   build/app/droplab validate        (about 5 minutes on 2 cores)
-#   speed                    build/bench/droplab_bench         (about 2 minutes)
+# real runs on this machine (about 15 minutes on 2 cores):
+#   accuracy and run times   build/app/droplab validate
+#   solver speed             build/bench/droplab_bench
+#   render speed             build/bench/droplab_render_bench
+#   recording overhead       droplab run against droplab record of each paper case
 #   case-file keys           build/app/droplab keys
 # Each table is replaced between its <!-- NAME:begin --> and <!-- NAME:end --> markers.
 set -euo pipefail
@@ -39,4 +41,48 @@ machine="$(lscpu | sed -n 's/^Model name: *//p' | head -n1), $(nproc) cores"
       # columns: name,iterations,real_time,cpu_time,time_unit,bytes,items,label,error_occurred,error_message,particle_steps_per_second,particles,threads
       printf "| %d | %d | %.2f | %.3g |\n", $12, $13, $3, $11 }'
 } | replace README.md speed
+
+{
+  echo "Measured on $machine, $(date -u +%Y-%m-%d), by \`scripts/update-tables.sh\`"
+  echo "(\`build/bench/droplab_render_bench\`: a snapshot of each paper case after 20 steps, phase"
+  echo "colours, interface line and caption; encoding is H.264 through libx264, ultrafast)."
+  echo
+  echo "| case | particles | frame | render only (frames/s) | render and encode (frames/s) |"
+  echo "| --- | --- | --- | --- | --- |"
+  build/bench/droplab_render_bench --benchmark_format=csv 2>/dev/null |
+    awk -F, 'NR > 1 && $1 ~ /RenderFrame/ {
+      # columns: name,iterations,real_time,cpu_time,time_unit,bytes,items,label,error_occurred,error_message,frames_per_second,particles
+      split($1, a, "/"); sub("case:", "", a[2]); sub("width:", "", a[3]); sub("encode:", "", a[4]);
+      name[0] = "tank"; name[1] = "wetting"; name[2] = "shear";
+      key = a[2] "/" a[3]; fps[key, a[4]] = $11; parts[key] = $12
+      if (!(key in seen)) { seen[key] = 1; order[++n] = key }
+    }
+    END {
+      for (k = 1; k <= n; ++k) {
+        split(order[k], b, "/");
+        printf "| %s | %d | %sx%s | %.1f | %.1f |\n", name[b[1]], parts[order[k]], b[2],
+               b[2] == 1280 ? 720 : 1080, fps[order[k], 0], fps[order[k], 1]
+      }
+    }'
+} | replace README.md render_speed
+
+{
+  echo "Measured on $machine, $(date -u +%Y-%m-%d), by \`scripts/update-tables.sh\`: each paper case"
+  echo "run bare (\`droplab run\`) and recorded (\`droplab record\`, 1280x720 MP4, phase colours,"
+  echo "interface and caption, a frame every \`time.output_interval\`), 2 threads."
+  echo
+  echo "| case | simulated (ms) | frames | bare run (s) | recording (s) | ratio |"
+  echo "| --- | --- | --- | --- | --- | --- |"
+  for c in tank wetting shear; do
+    t0=$(date +%s.%N)
+    build/app/droplab run "cases/$c.toml" --quiet --out "out/overhead/$c"
+    t1=$(date +%s.%N)
+    frames=$(build/app/droplab record "cases/$c.toml" --overlay interface,caption \
+      --mp4 "out/overhead/$c.mp4" 2>&1 | sed -n 's/.*: \([0-9]*\) frames$/\1/p')
+    t2=$(date +%s.%N)
+    end=$(sed -n 's/^end = //p' "cases/$c.toml")
+    awk -v c="$c" -v e="$end" -v f="$frames" -v a="$t0" -v b="$t1" -v d="$t2" 'BEGIN {
+      printf "| %s | %.3g | %s | %.1f | %.1f | %.2f |\n", c, e * 1e3, f, b - a, d - b, (d - b) / (b - a) }'
+  done
+} | replace README.md recording
 echo "tables updated" >&2
