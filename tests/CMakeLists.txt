@@ -1,7 +1,7 @@
 include(GoogleTest)
 
 # Tests that build a case in code share these helpers.
-add_library(droplab_test_cases STATIC engine/test_cases.cpp engine/case_runner.cpp)
+add_library(droplab_test_cases STATIC engine/test_cases.cpp engine/test_paths.cpp)
 target_link_libraries(droplab_test_cases PUBLIC droplab_app GTest::gtest)
 target_include_directories(droplab_test_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 

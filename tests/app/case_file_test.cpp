@@ -9,7 +9,7 @@
 
 #include "app/case_file.h"
 #include "app/run_command.h"
-#include "engine/case_runner.h"
+#include "engine/test_paths.h"
 
 namespace droplab {
 namespace {

@@ -17,7 +17,7 @@ extern "C" {
 }
 
 #include "app/record_command.h"
-#include "engine/case_runner.h"
+#include "engine/test_paths.h"
 
 namespace droplab {
 namespace {

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "app/run_command.h"
-#include "engine/case_runner.h"
+#include "engine/test_paths.h"
 
 namespace droplab {
 namespace {

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "app/run_command.h"
-#include "case_runner.h"
+#include "test_paths.h"
 
 namespace droplab {
 namespace {

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "app/validation.h"
-#include "case_runner.h"
+#include "test_paths.h"
 
 namespace droplab {
 namespace {

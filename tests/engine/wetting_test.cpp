@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "app/validation.h"
-#include "case_runner.h"
+#include "test_paths.h"
 
 namespace droplab {
 namespace {

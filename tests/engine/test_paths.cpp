@@ -1,4 +1,4 @@
-#include "case_runner.h"
+#include "test_paths.h"
 
 #include <cstdlib>
 #include <filesystem>
