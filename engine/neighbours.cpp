@@ -126,8 +126,11 @@ bool NeighbourList::Update(const State& s, const CubicSpline2D& kernel, PairList
   bool stale = built_at_.size() != s.pos.size();
   if (!stale) {
     const double limit2 = 0.25 * skin_ * skin_;
-    for (int i = 0; i < s.n_fluid && !stale; ++i)
-      stale = grid_.Separation(s.pos[i], built_at_[i]).squaredNorm() > limit2;
+    double moved2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : moved2)
+    for (int i = 0; i < s.n_fluid; ++i)
+      moved2 = std::max(moved2, grid_.Separation(s.pos[i], built_at_[i]).squaredNorm());
+    stale = moved2 > limit2;
   }
   if (stale) Rebuild(s);
 

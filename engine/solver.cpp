@@ -1,5 +1,6 @@
 #include "solver.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -148,30 +149,35 @@ void Solver::ApplyDueEvents() {
 std::optional<std::string> Solver::Check() const {
   const State& s = state_;
   const double half = 0.5 * params_.dx;
-  for (int i = 0; i < s.n_fluid; ++i) {
+  const auto& w = params_.walls;
+  // The first bad particle by index, found in parallel (a min is the same on any thread count).
+  const auto bad = [&](int i) {
     const Vec2& x = s.pos[i];
-    char buf[160];
-    if (!x.allFinite() || !s.vel[i].allFinite() || !std::isfinite(s.rho[i])) {
-      std::snprintf(buf, sizeof buf, "NaN in the state of particle %d", i);
-      return std::string(buf) + " " + Where(s);
-    }
-    const auto& w = params_.walls;
-    const bool in_wall = (w[kLeft].present && x.x() < params_.domain_min.x() - half) ||
-                         (w[kRight].present && x.x() > params_.domain_max.x() + half) ||
-                         (w[kBottom].present && x.y() < params_.domain_min.y() - half) ||
-                         (w[kTop].present && x.y() > params_.domain_max.y() + half);
-    if (in_wall) {
-      std::snprintf(buf, sizeof buf, "particle %d entered a wall at (%.6g, %.6g) m", i, x.x(),
-                    x.y());
-      return std::string(buf) + " " + Where(s);
-    }
-    const double err = std::abs(s.rho[i] / params_.phases[s.phase[i]].rest_density - 1.0);
-    if (err > kMaxDensityError) {
-      std::snprintf(buf, sizeof buf, "density error %.1f %% at particle %d", 100 * err, i);
-      return std::string(buf) + " " + Where(s);
-    }
+    if (!x.allFinite() || !s.vel[i].allFinite() || !std::isfinite(s.rho[i])) return true;
+    if ((w[kLeft].present && x.x() < params_.domain_min.x() - half) ||
+        (w[kRight].present && x.x() > params_.domain_max.x() + half) ||
+        (w[kBottom].present && x.y() < params_.domain_min.y() - half) ||
+        (w[kTop].present && x.y() > params_.domain_max.y() + half))
+      return true;
+    return std::abs(s.rho[i] / params_.phases[s.phase[i]].rest_density - 1.0) > kMaxDensityError;
+  };
+  int first = s.n_fluid;
+#pragma omp parallel for schedule(static) reduction(min : first)
+  for (int i = 0; i < s.n_fluid; ++i)
+    if (bad(i)) first = std::min(first, i);
+  if (first == s.n_fluid) return std::nullopt;
+  const int i = first;
+  const Vec2& x = s.pos[i];
+  char buf[160];
+  if (!x.allFinite() || !s.vel[i].allFinite() || !std::isfinite(s.rho[i])) {
+    std::snprintf(buf, sizeof buf, "NaN in the state of particle %d", i);
+  } else if (const double err = std::abs(s.rho[i] / params_.phases[s.phase[i]].rest_density - 1.0);
+             err > kMaxDensityError) {
+    std::snprintf(buf, sizeof buf, "density error %.1f %% at particle %d", 100 * err, i);
+  } else {
+    std::snprintf(buf, sizeof buf, "particle %d entered a wall at (%.6g, %.6g) m", i, x.x(), x.y());
   }
-  return std::nullopt;
+  return std::string(buf) + " " + Where(s);
 }
 
 }  // namespace droplab

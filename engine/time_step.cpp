@@ -13,6 +13,7 @@ StepLimits ComputeStepLimits(const Params& p, const State& s) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const double h = p.h();
   double a_max = 0, v_max = 0;
+#pragma omp parallel for schedule(static) reduction(max : a_max, v_max)
   for (int i = 0; i < s.n_fluid; ++i) {
     a_max = std::max(a_max, s.accel[i].squaredNorm());
     v_max = std::max(v_max, s.vel[i].squaredNorm());
