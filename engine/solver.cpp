@@ -73,6 +73,8 @@ void Solver::SetContactAngle(int side, double degrees) {
   AssignWallAngles(params_, state_);
 }
 
+void Solver::SetSurfaceTension(double sigma) { params_.sigma = sigma; }
+
 void Solver::Evaluate(double dt) {
   State& s = state_;
   StageTimer timer(profile_);

@@ -64,6 +64,7 @@ class Solver {
 
   // Parameters that may change between steps without a reset.
   void SetContactAngle(int side, double degrees);
+  void SetSurfaceTension(double sigma);
 
  private:
   void Evaluate(double dt);  // advances density by dt, then all forces

@@ -1,0 +1,135 @@
+#include "engine_thread.h"
+
+#include <chrono>
+
+namespace droplab {
+namespace {
+using Clock = std::chrono::steady_clock;
+}
+
+EngineThread::EngineThread(Params params, bool start_paused)
+    : solver_(std::make_unique<Solver>(params)), params_copy_(params), paused_(start_paused) {
+  latest_ = TakeSnapshot(*solver_);
+  status_.paused = paused_;
+  thread_ = std::thread([this] { Loop(); });
+}
+
+EngineThread::~EngineThread() {
+  {
+    std::lock_guard lock(mutex_);
+    quit_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void EngineThread::Send(EngineCommand c) {
+  {
+    std::lock_guard lock(mutex_);
+    commands_.push_back(std::move(c));
+  }
+  wake_.notify_all();
+}
+
+EngineStatus EngineThread::Status() const {
+  std::lock_guard lock(mutex_);
+  return status_;
+}
+
+Snapshot EngineThread::LatestSnapshot() const {
+  std::lock_guard lock(mutex_);
+  return latest_;
+}
+
+Params EngineThread::CurrentParams() const {
+  std::lock_guard lock(mutex_);
+  return params_copy_;
+}
+
+void EngineThread::WaitIdle() {
+  std::unique_lock lock(mutex_);
+  idle_.wait(lock, [&] { return commands_.empty() && paused_ && pending_steps_ == 0; });
+}
+
+void EngineThread::Apply(const EngineCommand& c) {
+  switch (c.kind) {
+    case EngineCommand::kPause: paused_ = true; break;
+    case EngineCommand::kResume: paused_ = false; break;
+    case EngineCommand::kStep: ++pending_steps_; break;
+    case EngineCommand::kRunUntil:
+      run_until_ = c.value;
+      paused_ = false;
+      break;
+    case EngineCommand::kReset:
+      solver_ = std::make_unique<Solver>(*c.params);
+      status_.error.clear();
+      break;
+    case EngineCommand::kSetContactAngle:
+      for (int s = 0; s < 4; ++s)
+        if (c.side < 0 || c.side == s) solver_->SetContactAngle(s, c.value);
+      break;
+    case EngineCommand::kSetSurfaceTension: solver_->SetSurfaceTension(c.value); break;
+  }
+}
+
+void EngineThread::Publish(bool force) {
+  const auto now = Clock::now();
+  if (!force && now - last_publish_ < std::chrono::milliseconds(10)) return;
+  last_publish_ = now;
+  Snapshot snap = TakeSnapshot(*solver_);  // copied outside the lock, swapped in under it
+  std::lock_guard lock(mutex_);
+  latest_ = std::move(snap);
+  params_copy_ = solver_->params();
+}
+
+void EngineThread::Loop() {
+  auto window_start = Clock::now();
+  std::int64_t window_steps = 0;
+  for (;;) {
+    bool step_once = false;
+    {
+      std::unique_lock lock(mutex_);
+      // Commands are applied here, between steps, in the order they were sent.
+      while (!commands_.empty()) {
+        Apply(commands_.front());
+        commands_.pop_front();
+      }
+      if (quit_) return;
+      const double t = solver_->state().time, t_end = solver_->params().t_end;
+      if (run_until_ && t >= *run_until_) {
+        run_until_.reset();
+        paused_ = true;
+      }
+      if (!paused_ && t >= t_end) paused_ = true;
+      if (pending_steps_ > 0) {
+        --pending_steps_;
+        step_once = true;
+      }
+      status_.time = t;
+      status_.step = solver_->state().step;
+      status_.paused = paused_;
+      if (paused_ && !step_once) {
+        idle_.notify_all();
+        wake_.wait(lock, [&] { return quit_ || !commands_.empty(); });
+        continue;
+      }
+    }
+    const double stop = run_until_ ? std::min(*run_until_, solver_->params().t_end) : solver_->params().t_end;
+    if (auto err = solver_->Step(step_once ? solver_->state().time + 1.0 : stop)) {
+      std::lock_guard lock(mutex_);
+      status_.error = *err;
+      paused_ = true;
+    }
+    ++window_steps;
+    const double elapsed = std::chrono::duration<double>(Clock::now() - window_start).count();
+    if (elapsed >= 0.5) {
+      std::lock_guard lock(mutex_);
+      status_.steps_per_second = window_steps / elapsed;
+      window_start = Clock::now();
+      window_steps = 0;
+    }
+    Publish(step_once || paused_);
+  }
+}
+
+}  // namespace droplab

@@ -1,0 +1,55 @@
+// The engine thread applies commands between steps: pause stops simulated time, step advances
+// exactly one step, a contact angle sent reaches the solver, run-until stops at that time.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "app/case_file.h"
+#include "app/engine_thread.h"
+#include "engine/test_paths.h"
+
+namespace droplab {
+namespace {
+
+Params Wetting() { return LoadCase(test::CasePath("wetting")).params; }
+
+TEST(EngineThread, PauseStopsTimeAndStepAdvancesExactlyOne) {
+  EngineThread engine(Wetting(), /*start_paused=*/false);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  engine.Send({EngineCommand::kPause});
+  engine.WaitIdle();
+  const EngineStatus a = engine.Status();
+  EXPECT_TRUE(a.paused);
+  EXPECT_GT(a.step, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const EngineStatus b = engine.Status();
+  EXPECT_EQ(b.step, a.step);
+  EXPECT_EQ(b.time, a.time);
+  engine.Send({EngineCommand::kStep});
+  engine.WaitIdle();
+  const EngineStatus c = engine.Status();
+  EXPECT_EQ(c.step, a.step + 1);
+  EXPECT_GT(c.time, a.time);
+  EXPECT_EQ(engine.LatestSnapshot().step, c.step);
+}
+
+TEST(EngineThread, ContactAngleReachesTheSolverBetweenSteps) {
+  EngineThread engine(Wetting(), /*start_paused=*/true);
+  engine.Send({EngineCommand::kSetContactAngle, 120.0});
+  engine.Send({EngineCommand::kStep});
+  engine.WaitIdle();
+  const Params p = engine.CurrentParams();
+  for (const WallSpec& w : p.walls) EXPECT_EQ(w.contact_angle_deg, 120.0);
+}
+
+TEST(EngineThread, RunUntilPausesAtThatTime) {
+  EngineThread engine(Wetting(), /*start_paused=*/true);
+  engine.Send({EngineCommand::kRunUntil, 5e-6});
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  engine.WaitIdle();
+  EXPECT_DOUBLE_EQ(engine.Status().time, 5e-6);
+}
+
+}  // namespace
+}  // namespace droplab
