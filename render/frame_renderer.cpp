@@ -9,6 +9,7 @@
 #include "font.h"
 #include "gl.h"
 #include "gl_context.h"
+#include "imgui_draw.h"
 
 namespace droplab {
 namespace {
@@ -199,6 +200,7 @@ struct FrameRenderer::Impl {
   std::unique_ptr<GlContext> gl;
   std::unique_ptr<Font> font;
   GLuint points = 0, tris = 0, vao = 0, vbo = 0, atlas = 0;
+  std::unique_ptr<ImGuiDraw> imgui;  // made on the first frame with panels
 };
 
 std::unique_ptr<FrameRenderer> FrameRenderer::Create(int width, int height, std::string* error) {
@@ -252,7 +254,7 @@ static void DrawTrianglesImpl(GLuint tris, GLuint atlas, const std::vector<TriVe
   glDisable(GL_BLEND);
 }
 
-Frame FrameRenderer::Render(const Snapshot& s, const View& v) {
+Frame FrameRenderer::Render(const Snapshot& s, const View& v, const ImDrawData* panels) {
   Impl& m = *impl_;
   m.gl->MakeCurrent();
   const Camera cam = FitCamera(s, v);
@@ -370,6 +372,10 @@ Frame FrameRenderer::Render(const Snapshot& s, const View& v) {
   }
 
   DrawTrianglesImpl(m.tris, m.atlas, ui.vertices());
+  if (panels != nullptr) {
+    if (!m.imgui) m.imgui = std::make_unique<ImGuiDraw>();
+    m.imgui->Draw(panels, v.width, v.height);
+  }
   Frame f;
   f.width = v.width;
   f.height = v.height;

@@ -11,6 +11,8 @@
 #include "colour_maps.h"
 #include "view.h"
 
+struct ImDrawData;
+
 namespace droplab {
 
 struct Frame {
@@ -43,7 +45,8 @@ class FrameRenderer {
   // nullptr and a reason in `error` when no GL context or font can be had.
   static std::unique_ptr<FrameRenderer> Create(int width, int height, std::string* error);
   ~FrameRenderer();
-  Frame Render(const Snapshot& snap, const View& view);
+  // `panels`, when given, is Dear ImGui's draw data for this frame, drawn over everything.
+  Frame Render(const Snapshot& snap, const View& view, const ImDrawData* panels = nullptr);
 
  private:
   FrameRenderer() = default;

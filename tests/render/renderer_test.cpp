@@ -165,3 +165,52 @@ TEST(Renderer, SameSnapshotSameBytes) {
 
 }  // namespace
 }  // namespace droplab
+
+#include <imgui.h>
+
+namespace droplab {
+namespace {
+
+TEST(Renderer, ImGuiPanelIsDrawnIntoTheFrame) {
+  const Snapshot s = Lattice();
+  View v;
+  v.width = 420;
+  v.height = 240;
+  auto r = MakeRenderer(v.width, v.height);
+  ASSERT_TRUE(r);
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;
+  io.DisplaySize = ImVec2(static_cast<float>(v.width), static_cast<float>(v.height));
+  io.DeltaTime = 1.0f / 30;
+  unsigned char* px;
+  int w, h;
+  io.Fonts->GetTexDataAsRGBA32(&px, &w, &h);
+  ImDrawData* data = nullptr;
+  for (int frame = 0; frame < 2; ++frame) {  // an auto-sized window shows from its second frame
+    ImGui::NewFrame();
+    ImGui::SetNextWindowPos(ImVec2(10, 10));
+    ImGui::SetNextWindowSize(ImVec2(200, 100));
+    ImGui::Begin("Run");
+    ImGui::Button("Pause");
+    ImGui::End();
+    ImGui::Render();
+    data = ImGui::GetDrawData();
+  }
+  const Frame with = r->Render(s, v, data);
+  const Frame without = r->Render(s, v);
+  // The title bar at (100, 15): ImGui's title colour there, and the scene without panels.
+  const ImVec4 title = ImGui::GetStyle().Colors[ImGuiCol_TitleBgActive];  // the only window: focused
+  const Rgb got = PixelAt(with, {100, 15});
+  const Rgb scene = PixelAt(without, {100, 15});
+  EXPECT_NE(got, scene);
+  // The title colour is drawn opaque over the scene at ImGui's alpha.
+  for (int c = 0; c < 3; ++c) {
+    const double a = title.w, want = a * 255 * (&title.x)[c] + (1 - a) * scene[c];
+    EXPECT_NEAR(got[c], want, 3) << c;
+  }
+  ImGui::DestroyContext();
+}
+
+}  // namespace
+}  // namespace droplab
