@@ -48,7 +48,9 @@ Params EngineThread::CurrentParams() const {
 
 void EngineThread::WaitIdle() {
   std::unique_lock lock(mutex_);
-  idle_.wait(lock, [&] { return commands_.empty() && paused_ && pending_steps_ == 0; });
+  idle_.wait(lock, [&] {
+    return commands_.empty() && paused_ && pending_steps_ == 0 && !republish_ && !run_until_;
+  });
 }
 
 void EngineThread::Apply(const EngineCommand& c) {
@@ -62,13 +64,25 @@ void EngineThread::Apply(const EngineCommand& c) {
       break;
     case EngineCommand::kReset:
       solver_ = std::make_unique<Solver>(*c.params);
+      republish_ = true;
       status_.error.clear();
+      run_until_.reset();
+      pending_steps_ = 0;
+      paused_ = true;
       break;
     case EngineCommand::kSetContactAngle:
       for (int s = 0; s < 4; ++s)
         if (c.side < 0 || c.side == s) solver_->SetContactAngle(s, c.value);
+      republish_ = true;
       break;
-    case EngineCommand::kSetSurfaceTension: solver_->SetSurfaceTension(c.value); break;
+    case EngineCommand::kSetSurfaceTension:
+      solver_->SetSurfaceTension(c.value);
+      republish_ = true;
+      break;
+    case EngineCommand::kSetDamping:
+      solver_->SetDamping(c.value);
+      republish_ = true;
+      break;
   }
 }
 
@@ -77,8 +91,10 @@ void EngineThread::Publish(bool force) {
   if (!force && now - last_publish_ < std::chrono::milliseconds(10)) return;
   last_publish_ = now;
   Snapshot snap = TakeSnapshot(*solver_);  // copied outside the lock, swapped in under it
+  Diagnostics d = Measure(*solver_);
   std::lock_guard lock(mutex_);
   latest_ = std::move(snap);
+  status_.diagnostics = std::move(d);
   params_copy_ = solver_->params();
 }
 
@@ -86,7 +102,7 @@ void EngineThread::Loop() {
   auto window_start = Clock::now();
   std::int64_t window_steps = 0;
   for (;;) {
-    bool step_once = false;
+    bool step_once = false, publish = false;
     {
       std::unique_lock lock(mutex_);
       // Commands are applied here, between steps, in the order they were sent.
@@ -99,23 +115,37 @@ void EngineThread::Loop() {
       if (run_until_ && t >= *run_until_) {
         run_until_.reset();
         paused_ = true;
+        republish_ = true;
       }
-      if (!paused_ && t >= t_end) paused_ = true;
-      if (pending_steps_ > 0) {
-        --pending_steps_;
-        step_once = true;
+      if (!paused_ && t >= t_end) {
+        paused_ = true;
+        republish_ = true;
       }
       status_.time = t;
       status_.step = solver_->state().step;
       status_.paused = paused_;
-      if (paused_ && !step_once) {
-        idle_.notify_all();
-        wake_.wait(lock, [&] { return quit_ || !commands_.empty(); });
-        continue;
+      publish = republish_;
+      if (!publish) {
+        if (pending_steps_ > 0) {
+          --pending_steps_;
+          step_once = true;
+        } else if (paused_) {
+          idle_.notify_all();
+          wake_.wait(lock, [&] { return quit_ || !commands_.empty(); });
+          continue;
+        }
       }
     }
-    const double stop = run_until_ ? std::min(*run_until_, solver_->params().t_end) : solver_->params().t_end;
-    if (auto err = solver_->Step(step_once ? solver_->state().time + 1.0 : stop)) {
+    if (publish) {
+      Publish(true);
+      std::lock_guard lock(mutex_);
+      republish_ = false;
+      continue;
+    }
+    const double t_end = solver_->params().t_end;
+    const double stop = step_once ? solver_->state().time + t_end
+                                  : (run_until_ ? std::min(*run_until_, t_end) : t_end);
+    if (auto err = solver_->Step(stop)) {
       std::lock_guard lock(mutex_);
       status_.error = *err;
       paused_ = true;
@@ -128,7 +158,12 @@ void EngineThread::Loop() {
       window_start = Clock::now();
       window_steps = 0;
     }
-    Publish(step_once || paused_);
+    if (step_once) {
+      std::lock_guard lock(mutex_);
+      republish_ = true;
+    } else {
+      Publish(false);
+    }
   }
 }
 

@@ -12,17 +12,19 @@
 #include <string>
 #include <thread>
 
+#include "engine/diagnostics.h"
 #include "engine/snapshot.h"
 #include "engine/solver.h"
 
 namespace droplab {
 
 struct EngineCommand {
-  enum Kind { kPause, kResume, kStep, kRunUntil, kReset, kSetContactAngle, kSetSurfaceTension };
+  enum Kind { kPause, kResume, kStep, kRunUntil, kReset, kSetContactAngle, kSetSurfaceTension,
+              kSetDamping };
   EngineCommand(Kind k, double v = 0, int s = -1, std::shared_ptr<const Params> p = nullptr)
       : kind(k), value(v), side(s), params(std::move(p)) {}
   Kind kind;
-  double value;  // time for kRunUntil, degrees, N/m
+  double value;  // time for kRunUntil, degrees, N/m, 1/s
   int side;      // kSetContactAngle: a Side, or -1 for every wall
   std::shared_ptr<const Params> params;  // kReset: the case to start again from
 };
@@ -33,6 +35,7 @@ struct EngineStatus {
   bool paused = false;
   double steps_per_second = 0;
   std::string error;  // set once the run blew up; the engine then pauses
+  Diagnostics diagnostics;  // measured when the snapshot was published
 };
 
 class EngineThread {
@@ -66,6 +69,7 @@ class EngineThread {
   bool paused_;
   bool quit_ = false;
   int pending_steps_ = 0;
+  bool republish_ = true;  // the snapshot and status lag the solver: publish before idling
   std::optional<double> run_until_;
   std::chrono::steady_clock::time_point last_publish_{};
   std::thread thread_;

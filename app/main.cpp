@@ -9,6 +9,7 @@
 #include "parameter_table.h"
 #include "record_command.h"
 #include "run_command.h"
+#include "session.h"
 #include "validation.h"
 
 namespace {
@@ -23,6 +24,8 @@ constexpr const char* kUsage =
     "                 [--zoom X0,Y0,X1,Y1] [--threads N]\n"
     "      run a case and film it (modes: phase normal curvature pressure speed colour density;\n"
     "      overlays: interface normals forces velocity caption; default out/<case>/<case>.mp4)\n"
+    "  droplab session SCRIPT [--size WxH] [--out DIR]\n"
+    "      run a scripted session of the application with no display (app/README.md)\n"
     "  droplab validate [--cases DIR] [--out DIR] [--threads N] [NAME...]\n"
     "      run the validation runs (tank_30 ... wetting_120) and print the accuracy table\n"
     "  droplab keys\n"
@@ -79,6 +82,7 @@ int main(int argc, char** argv) {
   const std::string cmd = argv[1];
   if (cmd == "run") return Run(argc, argv);
   if (cmd == "record") return droplab::RecordCommand(argc, argv);
+  if (cmd == "session") return droplab::SessionCommand(argc, argv);
   if (cmd == "validate") return droplab::ValidateCommand(argc, argv);
   if (cmd == "keys") {
     std::fputs(droplab::CaseKeysMarkdown().c_str(), stdout);

@@ -75,6 +75,11 @@ void Solver::SetContactAngle(int side, double degrees) {
 
 void Solver::SetSurfaceTension(double sigma) { params_.sigma = sigma; }
 
+void Solver::SetDamping(double rate) {
+  params_.damping_rate = rate;
+  params_.damping_until = params_.t_end;
+}
+
 void Solver::Evaluate(double dt) {
   State& s = state_;
   StageTimer timer(profile_);

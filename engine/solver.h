@@ -65,6 +65,7 @@ class Solver {
   // Parameters that may change between steps without a reset.
   void SetContactAngle(int side, double degrees);
   void SetSurfaceTension(double sigma);
+  void SetDamping(double rate);  // 1/s, from now until time.end
 
  private:
   void Evaluate(double dt);  // advances density by dt, then all forces

@@ -1,0 +1,366 @@
+#include "session.h"
+
+#include <imgui.h>
+
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "case_file.h"
+#include "engine/reference.h"
+#include "engine_thread.h"
+#include "panels.h"
+#include "render/font.h"
+#include "render/frame_renderer.h"
+#include "video/mp4_writer.h"
+#include "video/png_writer.h"
+
+namespace droplab {
+namespace {
+
+constexpr int kEnterKey = 13;
+
+struct ScriptError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Line {
+  int number;
+  std::vector<std::string> words;  // quoted strings arrive without their quotes
+};
+
+std::vector<std::string> Split(const std::string& text, int number, const std::string& file) {
+  std::vector<std::string> words;
+  for (size_t i = 0; i < text.size();) {
+    if (std::isspace(static_cast<unsigned char>(text[i]))) {
+      ++i;
+    } else if (text[i] == '#') {
+      break;
+    } else if (text[i] == '"') {
+      const size_t end = text.find('"', i + 1);
+      if (end == std::string::npos) throw ScriptError(file + ":" + std::to_string(number) + ": unclosed quote");
+      words.push_back(text.substr(i + 1, end - i - 1));
+      i = end + 1;
+    } else {
+      size_t end = i;
+      while (end < text.size() && !std::isspace(static_cast<unsigned char>(text[end]))) ++end;
+      words.push_back(text.substr(i, end - i));
+      i = end;
+    }
+  }
+  return words;
+}
+
+struct Input {  // one frame of synthetic input
+  ImVec2 pos{-1, -1};
+  bool down = false, ctrl = false, enter = false;
+  std::string chars;
+  static Input At(ImVec2 p, bool down = false, bool ctrl = false) {
+    Input in;
+    in.pos = p;
+    in.down = down;
+    in.ctrl = ctrl;
+    return in;
+  }
+};
+
+class Session {
+ public:
+  Session(std::string file, int width, int height, std::string out)
+      : file_(std::move(file)), out_(std::move(out)) {
+    view_.width = width;
+    view_.height = height;
+    view_.overlays[kOverlayInterface] = view_.overlays[kOverlayCaption] = true;
+  }
+  ~Session() {
+    if (mp4_) mp4_->Close();
+    if (ImGui::GetCurrentContext()) ImGui::DestroyContext();
+  }
+
+  void Run(const std::vector<Line>& lines) {
+    std::string error;
+    renderer_ = FrameRenderer::Create(view_.width, view_.height, &error);
+    if (!renderer_) throw ScriptError("renderer: " + error);
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;
+    io.DeltaTime = 1.0f / 30;
+    io.DisplaySize = ImVec2(static_cast<float>(view_.width), static_cast<float>(view_.height));
+    io.KeyMap[ImGuiKey_Enter] = kEnterKey;
+    ImGui::StyleColorsDark();
+    if (std::filesystem::exists(Font::kDefaultPath)) io.Fonts->AddFontFromFileTTF(Font::kDefaultPath, 15.0f);
+    unsigned char* pixels = nullptr;
+    int w = 0, h = 0;
+    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);  // built before the first frame
+    for (const Line& l : lines) {
+      line_ = l.number;
+      if (Execute(l.words)) break;
+    }
+  }
+
+ private:
+  [[noreturn]] void Fail(const std::string& what) const {
+    throw ScriptError(file_ + ":" + std::to_string(line_) + ": " + what);
+  }
+
+  const WidgetInfo& Widget(const std::string& label) const {
+    const auto it = panels_->widgets().find(label);
+    if (it == panels_->widgets().end()) Fail("no widget \"" + label + "\" on screen");
+    return it->second;
+  }
+
+  ImVec2 Centre(const std::string& label) const {
+    const WidgetInfo& w = Widget(label);
+    return ImVec2(std::floor(0.5f * (w.min.x + w.max.x)), std::floor(0.5f * (w.min.y + w.max.y)));
+  }
+
+  void Click(const std::string& label, bool ctrl = false) {
+    const ImVec2 c = Centre(label);
+    Frame(Input::At(c));
+    Frame(Input::At(c, true, ctrl));
+    Frame(Input::At(c, false, ctrl));
+  }
+
+  // Returns true on quit.
+  bool Execute(const std::vector<std::string>& w) {
+    if (w.empty()) return false;
+    const std::string& cmd = w[0];
+    const auto need = [&](size_t n, const char* usage) {
+      if (w.size() != n) Fail(std::string("expected: ") + usage);
+    };
+    if (cmd != "load" && !engine_) Fail("no case loaded yet: start the script with load CASE");
+    if (cmd == "load") {
+      need(2, "load CASE");
+      Load(w[1]);
+    } else if (cmd == "click") {
+      need(2, "click \"LABEL\"");
+      Click(w[1]);
+      Frame({});
+    } else if (cmd == "set") {
+      need(3, "set \"LABEL\" VALUE");
+      Click(w[1], /*ctrl=*/true);  // ctrl-click turns a slider into a text field, all selected
+      Input type;
+      type.chars = w[2];
+      Frame(type);
+      Input enter;
+      enter.enter = true;
+      Frame(enter);
+      Frame({});
+    } else if (cmd == "select") {
+      need(3, "select \"LABEL\" \"ITEM\"");
+      Click(w[1]);
+      Frame({});
+      Click(w[2]);
+      Frame({});
+    } else if (cmd == "wait") {
+      need(2, "wait t=SECONDS | wait frames=N | wait steady");
+      Wait(w[1]);
+    } else if (cmd == "screenshot") {
+      need(2, "screenshot FILE");
+      const std::string path = Output(w[1]);
+      if (!WritePng(path, frame_.width, frame_.height, frame_.rgba)) Fail("cannot write " + path);
+      panels_->Log("screenshot " + w[1]);
+    } else if (cmd == "record") {
+      if (w.size() == 3 && w[1] == "start") {
+        std::string error;
+        mp4_ = Mp4Writer::Open(Output(w[2]), view_.width, view_.height, 30, &error);
+        if (!mp4_) Fail(error);
+      } else if (w.size() == 2 && w[1] == "stop") {
+        if (!mp4_) Fail("record stop without record start");
+        mp4_->Close();
+        mp4_.reset();
+      } else {
+        Fail("expected: record start FILE | record stop");
+      }
+    } else if (cmd == "expect") {
+      Expect(w);
+    } else if (cmd == "show") {
+      if (w.size() != 3 || w[1] != "panels" || (w[2] != "on" && w[2] != "off"))
+        Fail("expected: show panels on|off");
+      show_panels_ = w[2] == "on";
+      Frame({});
+    } else if (cmd == "quit") {
+      return true;
+    } else {
+      Fail("unknown command '" + cmd + "'");
+    }
+    return false;
+  }
+
+  std::string Output(const std::string& name) const {
+    const std::filesystem::path p = std::filesystem::path(out_) / name;
+    std::error_code ec;
+    std::filesystem::create_directories(p.parent_path(), ec);
+    return p.string();
+  }
+
+  void Load(const std::string& name) {
+    std::string path = name;
+    if (!std::filesystem::exists(path) && std::filesystem::exists("cases/" + name + ".toml"))
+      path = "cases/" + name + ".toml";
+    Case c;
+    try {
+      c = LoadCase(path);
+    } catch (const CaseError& e) {
+      Fail(e.what());
+    }
+    frame_dt_ = c.params.output_interval;
+    if (!engine_) {
+      engine_ = std::make_unique<EngineThread>(c.params, /*start_paused=*/true);
+      panels_ = std::make_unique<Panels>(*engine_, view_);
+    } else {
+      engine_->Send({EngineCommand::kReset, 0, -1, std::make_shared<Params>(c.params)});
+    }
+    panels_->ResetTo(path, c.params);
+    panels_->Log("loaded " + path);
+    view_.case_name = c.name;
+    engine_->WaitIdle();
+    n_main_ = 0;
+    const Snapshot s = engine_->LatestSnapshot();
+    for (int i = 0; i < s.n_fluid; ++i) n_main_ += s.phase[i] == c.params.main_phase;
+    Frame({});
+    Frame({});  // auto-sized windows appear on their second frame
+  }
+
+  void Wait(const std::string& what) {
+    if (what.rfind("frames=", 0) == 0) {
+      const int n = std::atoi(what.c_str() + 7);
+      for (int k = 0; k < n; ++k) Frame({});
+    } else if (what.rfind("t=", 0) == 0) {
+      const double t = std::atof(what.c_str() + 2);
+      if (!panels_->playing()) Fail("wait " + what + " while paused would never end: click \"Play\" first");
+      while (engine_->Status().time < t - 1e-12) {
+        if (!engine_->Status().error.empty()) Fail("the run blew up: " + engine_->Status().error);
+        Frame({});
+      }
+    } else if (what == "steady") {
+      if (!panels_->playing()) Fail("wait steady while paused would never end: click \"Play\" first");
+      std::deque<double> recent;
+      for (int k = 0; k < 20000; ++k) {
+        Frame({});
+        const Diagnostics& d = engine_->Status().diagnostics;
+        if (d.values.empty()) continue;
+        recent.push_back(d.values.front());
+        if (recent.size() > 20) recent.pop_front();
+        if (recent.size() == 20 && std::abs(recent.back() - recent.front()) <= 1e-3 * std::abs(recent.back()))
+          return;
+      }
+      Fail("the diagnostics did not settle");
+    } else {
+      Fail("expected: wait t=SECONDS | wait frames=N | wait steady");
+    }
+  }
+
+  void Expect(const std::vector<std::string>& w) {
+    if (w.size() != 4) Fail("expected: expect \"LABEL\" == VALUE, or expect DIAGNOSTIC OP VALUE");
+    const std::string& op = w[2];
+    double want = 0, got = 0;
+    const bool numeric = std::istringstream(w[3]) >> want ? true : false;
+    const Diagnostics& d = engine_->Status().diagnostics;
+    const double diag = d.Get(w[1]);
+    std::string shown;
+    if (std::isfinite(diag)) {
+      got = diag;
+      shown = std::to_string(got);
+    } else {
+      shown = Widget(w[1]).value;
+      if (!numeric) {
+        if (op != "==") Fail("only == compares text");
+        if (shown != w[3]) Fail("expected \"" + w[1] + "\" == " + w[3] + ", it is " + shown);
+        return;
+      }
+      got = std::atof(shown.c_str());
+    }
+    if (!numeric) Fail("expected a number after " + op);
+    const double tol = 1e-6 * std::max(1.0, std::abs(want));
+    const bool ok = op == "==" ? std::abs(got - want) <= tol
+                  : op == "<"  ? got < want
+                  : op == ">"  ? got > want
+                  : op == "<=" ? got <= want
+                  : op == ">=" ? got >= want
+                               : (Fail("unknown comparison " + op), false);
+    if (!ok) Fail("expected " + w[1] + " " + op + " " + w[3] + ", it is " + shown);
+  }
+
+  void Frame(const Input& in) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = in.pos;
+    io.MouseDown[0] = in.down;
+    io.KeyCtrl = in.ctrl;
+    io.KeysDown[kEnterKey] = in.enter;
+    if (!in.chars.empty()) io.AddInputCharactersUTF8(in.chars.c_str());
+    ImGui::NewFrame();
+    const EngineStatus status = engine_->Status();
+    // The reference follows the parameters as the panels change them.
+    const Diagnostics reference = ReferenceAnswers(engine_->CurrentParams(), n_main_);
+    panels_->Draw(status, reference.Get(status.diagnostics.names.empty() ? "" : status.diagnostics.names.front()));
+    ImGui::Render();
+    if (panels_->playing()) engine_->Send({EngineCommand::kRunUntil, status.time + frame_dt_});
+    engine_->WaitIdle();
+    const Snapshot snap = engine_->LatestSnapshot();
+    const Params p = engine_->CurrentParams();
+    view_.contact_angle_deg = p.walls[kBottom].present ? p.walls[kBottom].contact_angle_deg : p.walls[kLeft].contact_angle_deg;
+    frame_ = renderer_->Render(snap, view_, show_panels_ ? ImGui::GetDrawData() : nullptr);
+    if (mp4_) mp4_->Write(frame_.rgba);
+  }
+
+  std::string file_, out_;
+  int line_ = 0;
+  View view_;
+  double frame_dt_ = 0;
+  bool show_panels_ = true;
+  int n_main_ = 0;
+  std::unique_ptr<FrameRenderer> renderer_;
+  std::unique_ptr<EngineThread> engine_;
+  std::unique_ptr<Panels> panels_;
+  std::unique_ptr<Mp4Writer> mp4_;
+  droplab::Frame frame_;
+};
+
+}  // namespace
+
+int SessionCommand(int argc, char** argv) {
+  std::string script, out = "out/session";
+  int width = 1280, height = 720;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--out" && i + 1 < argc) {
+      out = argv[++i];
+    } else if (a == "--size" && i + 1 < argc) {
+      if (std::sscanf(argv[++i], "%dx%d", &width, &height) != 2 || width < 2 || height < 2 ||
+          width > 8192 || height > 8192 || width % 2 || height % 2) {
+        std::fprintf(stderr, "droplab: --size: expected WxH, even, 2 to 8192\n");
+        return 1;
+      }
+    } else if (script.empty() && a.rfind("--", 0) != 0) {
+      script = a;
+    } else {
+      std::fprintf(stderr, "droplab: session: unexpected argument %s\n", a.c_str());
+      return 1;
+    }
+  }
+  if (script.empty()) {
+    std::fprintf(stderr, "droplab: session: which script? e.g. droplab session cases/sessions/teaching.session\n");
+    return 1;
+  }
+  try {
+    std::ifstream in(script);
+    if (!in) throw ScriptError(script + ": cannot open the script");
+    std::vector<Line> lines;
+    std::string text;
+    for (int n = 1; std::getline(in, text); ++n) lines.push_back({n, Split(text, n, script)});
+    Session session(script, width, height, out);
+    session.Run(lines);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "droplab: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace droplab
