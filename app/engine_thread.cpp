@@ -7,8 +7,11 @@ namespace {
 using Clock = std::chrono::steady_clock;
 }
 
-EngineThread::EngineThread(Params params, bool start_paused)
-    : solver_(std::make_unique<Solver>(params)), params_copy_(params), paused_(start_paused) {
+EngineThread::EngineThread(Params params, bool start_paused, bool publish_while_running)
+    : solver_(std::make_unique<Solver>(params)),
+      params_copy_(params),
+      paused_(start_paused),
+      publish_while_running_(publish_while_running) {
   latest_ = TakeSnapshot(*solver_);
   status_.paused = paused_;
   thread_ = std::thread([this] { Loop(); });
@@ -161,7 +164,7 @@ void EngineThread::Loop() {
     if (step_once) {
       std::lock_guard lock(mutex_);
       republish_ = true;
-    } else {
+    } else if (publish_while_running_) {
       Publish(false);
     }
   }

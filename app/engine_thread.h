@@ -40,8 +40,10 @@ struct EngineStatus {
 
 class EngineThread {
  public:
-  // Starts paused or running; `stop_at` is where it pauses by itself (time.end by default).
-  EngineThread(Params params, bool start_paused);
+  // Starts paused or running; it pauses by itself at time.end. With `publish_while_running`
+  // off, snapshots are published only when the engine pauses or single-steps (a lock-step
+  // caller needs no more, and the measuring costs a few ms).
+  EngineThread(Params params, bool start_paused, bool publish_while_running = true);
   ~EngineThread();  // stops and joins
 
   void Send(EngineCommand c);
@@ -69,7 +71,8 @@ class EngineThread {
   bool paused_;
   bool quit_ = false;
   int pending_steps_ = 0;
-  bool republish_ = true;  // the snapshot and status lag the solver: publish before idling
+  bool republish_ = true;
+  bool publish_while_running_;  // the snapshot and status lag the solver: publish before idling
   std::optional<double> run_until_;
   std::chrono::steady_clock::time_point last_publish_{};
   std::thread thread_;

@@ -135,8 +135,8 @@ class Session {
     };
     if (cmd != "load" && !engine_) Fail("no case loaded yet: start the script with load CASE");
     if (cmd == "load") {
-      need(2, "load CASE");
-      Load(w[1]);
+      if (w.size() < 2) Fail("expected: load CASE [KEY=VALUE]...");
+      Load(w[1], std::vector<std::string>(w.begin() + 2, w.end()));
     } else if (cmd == "click") {
       need(2, "click \"LABEL\"");
       Click(w[1]);
@@ -179,6 +179,11 @@ class Session {
       }
     } else if (cmd == "expect") {
       Expect(w);
+    } else if (cmd == "mark") {
+      need(1, "mark");
+      const EngineStatus s = engine_->Status();
+      marked_time_ = s.time;
+      marked_step_ = static_cast<double>(s.step);
     } else if (cmd == "show") {
       if (w.size() != 3 || w[1] != "panels" || (w[2] != "on" && w[2] != "off"))
         Fail("expected: show panels on|off");
@@ -199,19 +204,20 @@ class Session {
     return p.string();
   }
 
-  void Load(const std::string& name) {
+  void Load(const std::string& name, const std::vector<std::string>& overrides) {
     std::string path = name;
     if (!std::filesystem::exists(path) && std::filesystem::exists("cases/" + name + ".toml"))
       path = "cases/" + name + ".toml";
     Case c;
     try {
-      c = LoadCase(path);
+      c = LoadCase(path, overrides);
     } catch (const CaseError& e) {
       Fail(e.what());
     }
     frame_dt_ = c.params.output_interval;
     if (!engine_) {
-      engine_ = std::make_unique<EngineThread>(c.params, /*start_paused=*/true);
+      engine_ = std::make_unique<EngineThread>(c.params, /*start_paused=*/true,
+                                               /*publish_while_running=*/false);
       panels_ = std::make_unique<Panels>(*engine_, view_);
     } else {
       engine_->Send({EngineCommand::kReset, 0, -1, std::make_shared<Params>(c.params)});
@@ -256,35 +262,53 @@ class Session {
     }
   }
 
+  // The value an expectation names: `time`, `step`, `engine.contact_angle`,
+  // `engine.surface_tension`, a diagnostic of the case, or else a widget's shown value.
+  bool EngineValue(const std::string& name, double& v) const {
+    const EngineStatus s = engine_->Status();
+    const Params p = engine_->CurrentParams();
+    if (name == "time") v = s.time;
+    else if (name == "step") v = static_cast<double>(s.step);
+    else if (name == "engine.contact_angle")
+      v = p.walls[kBottom].present ? p.walls[kBottom].contact_angle_deg : p.walls[kLeft].contact_angle_deg;
+    else if (name == "engine.surface_tension") v = p.sigma;
+    else if (std::isfinite(s.diagnostics.Get(name))) v = s.diagnostics.Get(name);
+    else return false;
+    return true;
+  }
+
   void Expect(const std::vector<std::string>& w) {
-    if (w.size() != 4) Fail("expected: expect \"LABEL\" == VALUE, or expect DIAGNOSTIC OP VALUE");
+    if (w.size() != 4) Fail("expected: expect \"LABEL\" == VALUE, or expect NAME OP VALUE");
+    const std::string& name = w[1];
     const std::string& op = w[2];
-    double want = 0, got = 0;
-    const bool numeric = std::istringstream(w[3]) >> want ? true : false;
-    const Diagnostics& d = engine_->Status().diagnostics;
-    const double diag = d.Get(w[1]);
+    double got = 0, want = 0;
     std::string shown;
-    if (std::isfinite(diag)) {
-      got = diag;
+    if (EngineValue(name, got)) {
       shown = std::to_string(got);
     } else {
-      shown = Widget(w[1]).value;
-      if (!numeric) {
+      shown = Widget(name).value;
+      if (!(std::istringstream(shown) >> got)) {
         if (op != "==") Fail("only == compares text");
-        if (shown != w[3]) Fail("expected \"" + w[1] + "\" == " + w[3] + ", it is " + shown);
+        if (shown != w[3]) Fail("expected \"" + name + "\" == " + w[3] + ", it is " + shown);
         return;
       }
-      got = std::atof(shown.c_str());
     }
-    if (!numeric) Fail("expected a number after " + op);
-    const double tol = 1e-6 * std::max(1.0, std::abs(want));
-    const bool ok = op == "==" ? std::abs(got - want) <= tol
-                  : op == "<"  ? got < want
-                  : op == ">"  ? got > want
-                  : op == "<=" ? got <= want
-                  : op == ">=" ? got >= want
-                               : (Fail("unknown comparison " + op), false);
-    if (!ok) Fail("expected " + w[1] + " " + op + " " + w[3] + ", it is " + shown);
+    if (w[3] == "mark") {
+      if (name == "time") want = marked_time_;
+      else if (name == "step") want = marked_step_;
+      else Fail("mark holds only time and step");
+    } else if (!(std::istringstream(w[3]) >> want)) {
+      Fail("expected a number after " + op + ", got " + w[3]);
+    }
+    const double tol = 1e-9 * std::max(1.0, std::abs(want));
+    bool ok = false;
+    if (op == "==") ok = std::abs(got - want) <= tol;
+    else if (op == "<") ok = got < want;
+    else if (op == ">") ok = got > want;
+    else if (op == "<=") ok = got <= want;
+    else if (op == ">=") ok = got >= want;
+    else Fail("unknown comparison " + op + "; expected ==, <, >, <= or >=");
+    if (!ok) Fail("expected " + name + " " + op + " " + w[3] + ", it is " + shown);
   }
 
   void Frame(const Input& in) {
@@ -315,6 +339,7 @@ class Session {
   double frame_dt_ = 0;
   bool show_panels_ = true;
   int n_main_ = 0;
+  double marked_time_ = 0, marked_step_ = 0;
   std::unique_ptr<FrameRenderer> renderer_;
   std::unique_ptr<EngineThread> engine_;
   std::unique_ptr<Panels> panels_;
