@@ -16,7 +16,8 @@ Params Wetting() { return LoadCase(test::CasePath("wetting")).params; }
 
 TEST(EngineThread, PauseStopsTimeAndStepAdvancesExactlyOne) {
   EngineThread engine(Wetting(), /*start_paused=*/false);
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  // Running: wait (without a time limit of our own; ctest has one) for the first steps.
+  while (engine.Status().step < 3) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   engine.Send({EngineCommand::kPause});
   engine.WaitIdle();
   const EngineStatus a = engine.Status();
