@@ -9,6 +9,7 @@
 #include "font.h"
 #include "gl.h"
 #include "gl_context.h"
+#include "gl_program.h"
 #include "imgui_draw.h"
 
 namespace droplab {
@@ -45,25 +46,6 @@ in vec2 t;
 uniform sampler2D font;
 out vec4 frag;
 void main() { frag = t.x < 0.0 ? c : vec4(c.rgb, c.a * texture(font, t).r); })";
-
-GLuint Compile(const char* vs, const char* fs) {
-  const auto stage = [](GLenum type, const char* src) {
-    const GLuint s = glCreateShader(type);
-    glShaderSource(s, 1, &src, nullptr);
-    glCompileShader(s);
-    return s;
-  };
-  const GLuint p = glCreateProgram();
-  const GLuint v = stage(GL_VERTEX_SHADER, vs), f = stage(GL_FRAGMENT_SHADER, fs);
-  glAttachShader(p, v);
-  glAttachShader(p, f);
-  glLinkProgram(p);
-  glDeleteShader(v);
-  glDeleteShader(f);
-  GLint ok = 0;
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  return ok ? p : 0;
-}
 
 struct TriVertex {
   float x, y, r, g, b, a, u, v;
@@ -211,8 +193,8 @@ std::unique_ptr<FrameRenderer> FrameRenderer::Create(int width, int height, std:
   if (!m.gl) return nullptr;
   m.font = Font::Load(Font::kDefaultPath, 16.0f, error);
   if (!m.font) return nullptr;
-  m.points = Compile(kPointVs, kPointFs);
-  m.tris = Compile(kTriVs, kTriFs);
+  m.points = CompileProgram(kPointVs, kPointFs);
+  m.tris = CompileProgram(kTriVs, kTriFs);
   if (!m.points || !m.tris) {
     if (error) *error = "the GL shaders did not compile";
     return nullptr;

@@ -4,7 +4,7 @@
 
 #include <cstdint>
 
-#include "gl.h"
+#include "gl_program.h"
 
 namespace droplab {
 namespace {
@@ -28,23 +28,10 @@ uniform sampler2D tex;
 out vec4 frag;
 void main() { frag = c * texture(tex, t); })";
 
-GLuint Stage(GLenum type, const char* src) {
-  const GLuint s = glCreateShader(type);
-  glShaderSource(s, 1, &src, nullptr);
-  glCompileShader(s);
-  return s;
-}
-
 }  // namespace
 
 ImGuiDraw::ImGuiDraw() {
-  program_ = glCreateProgram();
-  const GLuint v = Stage(GL_VERTEX_SHADER, kVs), f = Stage(GL_FRAGMENT_SHADER, kFs);
-  glAttachShader(program_, v);
-  glAttachShader(program_, f);
-  glLinkProgram(program_);
-  glDeleteShader(v);
-  glDeleteShader(f);
+  program_ = CompileProgram(kVs, kFs);
   glGenVertexArrays(1, &vao_);
   glGenBuffers(1, &vbo_);
   glGenBuffers(1, &ebo_);
