@@ -49,7 +49,7 @@ void Panels::Draw(const EngineStatus& status, double reference) {
   CasePanel();
   ParametersPanel();
   RunPanel(status);
-  ViewPanel();
+  ViewPanel(status);
   PlotsPanel(status, reference);
   LogPanel();
 }
@@ -128,6 +128,20 @@ void Panels::RunPanel(const EngineStatus& status) {
     Log("step");
   }
   Track("Step", "");
+  ImGui::SetNextItemWidth(110);
+  ImGui::InputFloat("Until (ms)", &until_ms_, 0, 0, "%.4f");
+  Track("Until (ms)", Str(until_ms_));
+  ImGui::SameLine();
+  if (ImGui::Button("Go")) {
+    stop_at_ = std::stod(Str(until_ms_)) * 1e-3;  // the value as shown, not the float's binary tail
+    playing_ = status.time < *stop_at_;
+    Log("run until " + Str(until_ms_) + " ms");
+  }
+  Track("Go", "");
+  if (stop_at_ && status.time >= *stop_at_ - 1e-12) {
+    playing_ = false;
+    stop_at_.reset();
+  }
   ImGui::Text("t = %.4f ms, step %lld", status.time * 1e3, static_cast<long long>(status.step));
   Track("Time", Str(status.time));
   ImGui::Text("%s", playing_ ? "playing" : "paused");
@@ -136,8 +150,8 @@ void Panels::RunPanel(const EngineStatus& status) {
   ImGui::End();
 }
 
-void Panels::ViewPanel() {
-  ImGui::SetNextWindowPos(ImVec2(10, 330), ImGuiCond_Always);
+void Panels::ViewPanel(const EngineStatus& status) {
+  ImGui::SetNextWindowPos(ImVec2(10, 365), ImGuiCond_Always);
   ImGui::Begin("View", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
   const char* mode = kColourModeNames[static_cast<int>(view_.mode)];
   if (ImGui::BeginCombo("Mode", mode)) {
@@ -151,6 +165,28 @@ void Panels::ViewPanel() {
     ImGui::EndCombo();
   }
   Track("Mode", kColourModeNames[static_cast<int>(view_.mode)]);
+  const char* zooms[] = {"whole domain", "contact line"};
+  if (ImGui::BeginCombo("Zoom", zooms[zoom_])) {
+    for (int k = 0; k < 2; ++k) {
+      if (ImGui::Selectable(zooms[k], zoom_ == k)) zoom_ = k;
+      Track(zooms[k], zooms[k]);
+    }
+    ImGui::EndCombo();
+  }
+  Track("Zoom", zooms[zoom_]);
+  // The contact line: the right end of a drop's base, or where the meniscus meets the left
+  // wall; a window 16 kernel supports wide with the frame's aspect.
+  view_.zoom.reset();
+  if (zoom_ == 1) {
+    const Params& p = params_;
+    const double half_w = 8 * 2 * p.h(), half_h = half_w * view_.height / view_.width;
+    Vec2 at(NAN, NAN);
+    if (p.diagnostics == DiagnosticsKind::kDrop)
+      at = Vec2(status.diagnostics.Get("centroid_x") + 0.5 * status.diagnostics.Get("contact_length"), p.domain_min.y());
+    if (p.diagnostics == DiagnosticsKind::kMeniscus)
+      at = Vec2(p.domain_min.x(), p.meniscus_level + status.diagnostics.Get("rise_left"));
+    if (at.allFinite()) view_.zoom = WorldRect{at.x() - half_w, at.y() - half_h, at.x() + half_w, at.y() + half_h};
+  }
   ImGui::Checkbox("Interface", &view_.overlays[kOverlayInterface]);
   Track("Interface", view_.overlays[kOverlayInterface] ? "on" : "off");
   ImGui::Checkbox("Caption", &view_.overlays[kOverlayCaption]);

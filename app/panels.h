@@ -5,6 +5,7 @@
 #include <imgui.h>
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,7 @@ class Panels {
   void CasePanel();
   void ParametersPanel();
   void RunPanel(const EngineStatus& status);
-  void ViewPanel();
+  void ViewPanel(const EngineStatus& status);
   void PlotsPanel(const EngineStatus& status, double reference);
   void LogPanel();
 
@@ -45,7 +46,10 @@ class Panels {
   Params params_;
   std::string case_path_;
   float contact_angle_ = 60, sigma_ = 0.05f, damping_ = 0;
+  float until_ms_ = 0;
   bool playing_ = false;
+  std::optional<double> stop_at_;  // s; playing pauses there (Run until)
+  int zoom_ = 0;                   // 0 whole domain, 1 contact line
   std::vector<float> history_;
   std::string plotted_;
   std::vector<std::string> log_;

@@ -29,12 +29,13 @@ struct Result {
 };
 
 // Runs `script` (CASE stands for the wetting case's path) with output in `out`.
-Result RunScript(const std::string& name, std::string script, const fs::path& out) {
+Result RunScript(const std::string& name, std::string script, const fs::path& out,
+                 const std::string& size = "640x360") {
   for (size_t at; (at = script.find("CASE")) != std::string::npos;) script.replace(at, 4, test::CasePath("wetting"));
   const fs::path file = fs::temp_directory_path() / (name + ".session");
   std::ofstream(file) << script;
   fs::remove_all(out);
-  std::vector<std::string> args = {"droplab", "session", file.string(), "--size", "640x360", "--out", out.string()};
+  std::vector<std::string> args = {"droplab", "session", file.string(), "--size", size, "--out", out.string()};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   testing::internal::CaptureStderr();
@@ -87,6 +88,20 @@ expect step == mark
 click "Step"
 expect time > mark
 )", fs::temp_directory_path() / "droplab_session_pause");
+  EXPECT_EQ(r.code, 0) << r.err;
+}
+
+TEST(Session, RunUntilStopsThereAndZoomIsChosen) {
+  const Result r = RunScript("until", R"S(
+load CASE
+set "Until (ms)" 0.01
+click "Go"
+wait frames=6
+expect time == 1e-5
+expect "State" == paused
+select "Zoom" "contact line"
+expect "Zoom" == "contact line"
+)S", fs::temp_directory_path() / "droplab_session_until", "1280x720");
   EXPECT_EQ(r.code, 0) << r.err;
 }
 
