@@ -27,8 +27,7 @@ Panels::Panels(EngineThread& engine, View& view) : engine_(engine), view_(view) 
 void Panels::ResetTo(const std::string& case_path, const Params& params) {
   params_ = params;
   if (!case_path.empty()) case_path_ = case_path;
-  contact_angle_ = static_cast<float>(params.walls[kBottom].present ? params.walls[kBottom].contact_angle_deg
-                                                                    : params.walls[kLeft].contact_angle_deg);
+  contact_angle_ = static_cast<float>(params.ShownContactAngle());
   sigma_ = static_cast<float>(params.sigma);
   damping_ = static_cast<float>(params.damping_rate);
   history_.clear();

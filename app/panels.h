@@ -30,7 +30,6 @@ class Panels {
   bool playing() const { return playing_; }
   const std::map<std::string, WidgetInfo>& widgets() const { return widgets_; }
   void Log(const std::string& line);
-  void ClearWidgets() { widgets_.clear(); }
 
  private:
   void Track(const std::string& label, const std::string& value);

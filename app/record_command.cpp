@@ -138,8 +138,7 @@ int RecordCommand(int argc, char** argv) {
     view.width = o.width;
     view.height = o.height;
     view.case_name = c.name;
-    view.contact_angle_deg = c.params.walls[kBottom].present ? c.params.walls[kBottom].contact_angle_deg
-                                                             : c.params.walls[kLeft].contact_angle_deg;
+    view.contact_angle_deg = c.params.ShownContactAngle();
     solver = std::make_unique<Solver>(c.params);
     if (o.zoom) {
       const WorldRect d = DomainWithWalls(TakeSnapshot(*solver));

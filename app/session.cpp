@@ -270,7 +270,7 @@ class Session {
     if (name == "time") v = s.time;
     else if (name == "step") v = static_cast<double>(s.step);
     else if (name == "engine.contact_angle")
-      v = p.walls[kBottom].present ? p.walls[kBottom].contact_angle_deg : p.walls[kLeft].contact_angle_deg;
+      v = p.ShownContactAngle();
     else if (name == "engine.surface_tension") v = p.sigma;
     else if (std::isfinite(s.diagnostics.Get(name))) v = s.diagnostics.Get(name);
     else return false;
@@ -328,7 +328,7 @@ class Session {
     engine_->WaitIdle();
     const Snapshot snap = engine_->LatestSnapshot();
     const Params p = engine_->CurrentParams();
-    view_.contact_angle_deg = p.walls[kBottom].present ? p.walls[kBottom].contact_angle_deg : p.walls[kLeft].contact_angle_deg;
+    view_.contact_angle_deg = p.ShownContactAngle();
     frame_ = renderer_->Render(snap, view_, show_panels_ ? ImGui::GetDrawData() : nullptr);
     if (mp4_) mp4_->Write(frame_.rgba);
   }

@@ -135,13 +135,16 @@ bool NeighbourList::Update(const State& s, const CubicSpline2D& kernel, PairList
   if (stale) Rebuild(s);
 
   const int n = s.size();
-  const size_t total = cand_.size();
-  pairs.offset.assign(cand_offset_.begin(), cand_offset_.end() - 1);
-  pairs.count.resize(n);
-  pairs.j.resize(total);
-  pairs.w.resize(total);
-  pairs.grad.resize(total);
-  pairs.xij.resize(total);
+  if (stale || pairs.offset.size() != static_cast<size_t>(n)) {
+    // Pairs live in the candidates' slots: the layout changes only with the candidates.
+    const size_t total = cand_.size();
+    pairs.offset.assign(cand_offset_.begin(), cand_offset_.end() - 1);
+    pairs.count.resize(n);
+    pairs.j.resize(total);
+    pairs.w.resize(total);
+    pairs.grad.resize(total);
+    pairs.xij.resize(total);
+  }
   const double support2 = support_ * support_;
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {

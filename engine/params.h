@@ -82,6 +82,10 @@ struct Params {
   double equilibrium_fraction = 0.2;  // the last part of the run averaged as "equilibrium"
 
   double h() const { return h_over_dx * dx; }
+  // The angle a caption or panel shows: the floor's where there is one, else the left wall's.
+  double ShownContactAngle() const {
+    return walls[kBottom].present ? walls[kBottom].contact_angle_deg : walls[kLeft].contact_angle_deg;
+  }
   // One Tait stiffness for all phases, the stiffest, so pressure is continuous at the interface.
   double TaitB() const;
   double MeanRestDensity() const;

@@ -7,7 +7,7 @@
 
 namespace droplab {
 
-FieldSampler::FieldSampler(const Snapshot& s) : snap_(s), cell_(2 * s.h) {
+FieldSampler::FieldSampler(const Snapshot& s) : snap_(s), kernel_(s.h), cell_(2 * s.h) {
   Vec2 lo = s.pos.empty() ? Vec2::Zero() : s.pos[0], hi = lo;
   for (int i = 0; i < s.n_fluid; ++i) {
     lo = lo.cwiseMin(s.pos[i]);
@@ -32,7 +32,6 @@ FieldSampler::FieldSampler(const Snapshot& s) : snap_(s), cell_(2 * s.h) {
 
 template <class F>
 void FieldSampler::ForNear(const Vec2& p, F&& f) const {
-  const CubicSpline2D kernel(snap_.h);
   const int cx = static_cast<int>(std::floor((p.x() - origin_.x()) / cell_));
   const int cy = static_cast<int>(std::floor((p.y() - origin_.y()) / cell_));
   for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, ny_ - 1); ++y)
@@ -40,7 +39,7 @@ void FieldSampler::ForNear(const Vec2& p, F&& f) const {
       for (int k = start_[y * nx_ + x]; k < start_[y * nx_ + x + 1]; ++k) {
         const int j = items_[k];
         const double r = (p - snap_.pos[j]).norm();
-        if (r < cell_) f(j, kernel.W(r));
+        if (r < cell_) f(j, kernel_.W(r));
       }
 }
 

@@ -4,6 +4,7 @@
 // arrows on a grid. Reads the snapshot only.
 #include <vector>
 
+#include "engine/kernel.h"
 #include "engine/snapshot.h"
 
 namespace droplab {
@@ -19,6 +20,7 @@ class FieldSampler {
   template <class F>
   void ForNear(const Vec2& p, F&& f) const;
   const Snapshot& snap_;
+  CubicSpline2D kernel_;
   Vec2 origin_;
   double cell_;
   int nx_, ny_;

@@ -50,21 +50,6 @@ TEST(Run, OneAndTwoThreadsWriteTheSameBytes) {
   EXPECT_EQ(Slurp(a / "state.csv"), Slurp(b / "state.csv"));
 }
 
-// Positions of the fluid particles in a state file.
-std::vector<std::pair<double, double>> Positions(const fs::path& p) {
-  std::ifstream in(p);
-  std::vector<std::pair<double, double>> xy;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#' || line[0] == 'x') continue;
-    double x, y;
-    char comma;
-    std::istringstream(line) >> x >> comma >> y;
-    xy.emplace_back(x, y);
-  }
-  return xy;
-}
-
 TEST(Run, RestartContinuesBitForBit) {
   const fs::path whole = Fresh("whole"), first = Fresh("first"), second = Fresh("second");
   ASSERT_EQ(RunWetting(whole.string(), 2, {"time.end=20e-6", "time.output_interval=10e-6"}), 0);
@@ -73,7 +58,8 @@ TEST(Run, RestartContinuesBitForBit) {
                 (first / "state.csv").string()),
             0);
   EXPECT_EQ(Slurp(whole / "state.csv"), Slurp(second / "state.csv"));
-  EXPECT_EQ(Positions(whole / "state.csv").size(), 5100u);
+  const std::string state = Slurp(whole / "state.csv");
+  EXPECT_EQ(std::count(state.begin(), state.end(), '\n'), 4 + 5100);  // 3 comment lines, header, rows
 }
 
 TEST(Run, BlowUpStopsWithTimeAndStepAndLeavesValidFiles) {
