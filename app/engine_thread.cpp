@@ -86,6 +86,10 @@ void EngineThread::Apply(const EngineCommand& c) {
       solver_->SetDamping(c.value);
       republish_ = true;
       break;
+    case EngineCommand::kSetShearPeak:
+      solver_->SetShearPeak(c.value);
+      republish_ = true;
+      break;
   }
 }
 
@@ -121,6 +125,7 @@ void EngineThread::Loop() {
         republish_ = true;
       }
       if (!paused_ && t >= t_end) {
+        run_until_.reset();  // a run until past the end ends at the end
         paused_ = true;
         republish_ = true;
       }

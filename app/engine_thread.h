@@ -20,11 +20,11 @@ namespace droplab {
 
 struct EngineCommand {
   enum Kind { kPause, kResume, kStep, kRunUntil, kReset, kSetContactAngle, kSetSurfaceTension,
-              kSetDamping };
+              kSetDamping, kSetShearPeak };
   EngineCommand(Kind k, double v = 0, int s = -1, std::shared_ptr<const Params> p = nullptr)
       : kind(k), value(v), side(s), params(std::move(p)) {}
   Kind kind;
-  double value;  // time for kRunUntil, degrees, N/m, 1/s
+  double value;  // time for kRunUntil, degrees, N/m, 1/s, m/s
   int side;      // kSetContactAngle: a Side, or -1 for every wall
   std::shared_ptr<const Params> params;  // kReset: the case to start again from
 };

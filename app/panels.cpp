@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 
@@ -21,17 +22,28 @@ const char* kCases[] = {"tank", "wetting", "shear"};
 }  // namespace
 
 Panels::Panels(EngineThread& engine, View& view) : engine_(engine), view_(view) {
-  ResetTo("", engine.CurrentParams());
+  ResetTo("", {}, engine.CurrentParams());
 }
 
-void Panels::ResetTo(const std::string& case_path, const Params& params) {
+void Panels::ResetTo(const std::string& case_path, const std::vector<std::string>& overrides,
+                     const Params& params) {
   params_ = params;
-  if (!case_path.empty()) case_path_ = case_path;
+  if (!case_path.empty()) {
+    case_path_ = case_path;
+    overrides_ = overrides;
+    std::snprintf(case_file_, sizeof case_file_, "%s", case_path.c_str());
+  }
+  live_.clear();
   contact_angle_ = static_cast<float>(params.ShownContactAngle());
   sigma_ = static_cast<float>(params.sigma);
   damping_ = static_cast<float>(params.damping_rate);
-  history_.clear();
+  shear_peak_ = params.events.empty() ? 0.0f : static_cast<float>(params.events.front().peak_speed);
+  dx_um_ = static_cast<float>(params.dx * 1e6);
+  frame_interval_ = params.output_interval;
+  frame_interval_ms_ = static_cast<float>(frame_interval_ * 1e3);
+  plots_.Clear();
   playing_ = false;
+  stop_at_.reset();
 }
 
 void Panels::Log(const std::string& line) {
@@ -40,75 +52,163 @@ void Panels::Log(const std::string& line) {
 }
 
 void Panels::Track(const std::string& label, const std::string& value) {
-  widgets_[label] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), value};
+  WidgetInfo w;
+  w.min = ImGui::GetItemRectMin();
+  w.max = ImGui::GetItemRectMax();
+  w.value = value;
+  widgets_[label] = w;
 }
 
-void Panels::Draw(const EngineStatus& status, double reference) {
+void Panels::TrackSlider(const std::string& label, const std::string& value, float v_min, float v_max) {
+  Track(label, value);
+  WidgetInfo& w = widgets_[label];
+  w.slider = true;
+  w.v_min = v_min;
+  w.v_max = v_max;
+  w.frame_x0 = w.min.x;
+  w.frame_x1 = w.min.x + ImGui::CalcItemWidth();  // the frame; the label follows it
+}
+
+void Panels::Send(const EngineCommand& c, bool live) {
+  engine_.Send(c);
+  if (live) live_.insert_or_assign(static_cast<int>(c.kind), c);
+}
+
+void Panels::BeginWindow(const char* title, bool right) {
+  const float w = ImGui::GetIO().DisplaySize.x;
+  if (right)
+    ImGui::SetNextWindowPos(ImVec2(w - 10, next_y_[1]), ImGuiCond_Always, ImVec2(1, 0));
+  else
+    ImGui::SetNextWindowPos(ImVec2(10, next_y_[0]), ImGuiCond_Always);
+  ImGui::Begin(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+  Track(std::string(title) + "##title", "");  // the title bar
+}
+
+void Panels::EndWindow(bool right) {
+  next_y_[right] += ImGui::GetWindowHeight() + 6;
+  ImGui::End();
+}
+
+std::optional<bool> Panels::TakeRecordRequest() {
+  std::optional<bool> r = record_request_;
+  record_request_.reset();
+  return r;
+}
+
+void Panels::SetRecording(bool on, long long frames, const std::string& error) {
+  if (on != recording_) Log(on ? "recording " + record_.path : "recording stopped, " + std::to_string(frames) + " frames");
+  recording_ = on;
+  recorded_frames_ = frames;
+  if (!error.empty() && error != record_error_) Log("error: " + error);
+  record_error_ = error;
+}
+
+void Panels::Draw(const EngineStatus& status, const Diagnostics& reference) {
   widgets_.clear();
+  next_y_[0] = next_y_[1] = 10;
+  if (!status.error.empty() && status.error != last_error_) Log("warning: " + status.error);
+  last_error_ = status.error;
+  plots_.Add(status.time, status.step, status.diagnostics);
   CasePanel();
   ParametersPanel();
   RunPanel(status);
   ViewPanel(status);
-  PlotsPanel(status, reference);
+  PlotsPanel(reference);
+  RecordPanel();
   LogPanel();
 }
 
+void Panels::Load(const std::string& path, const std::vector<std::string>& overrides) {
+  try {
+    const Case loaded = LoadCase(path, overrides);
+    engine_.Send({EngineCommand::kReset, 0, -1, std::make_shared<Params>(loaded.params)});
+    ResetTo(path, overrides, loaded.params);
+    view_.case_name = loaded.name;
+    Log("loaded " + path);
+  } catch (const CaseError& e) {
+    Log(std::string("error: ") + e.what());
+  }
+}
+
 void Panels::CasePanel() {
-  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_Always);
-  ImGui::Begin("Case", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
-  Track("Case##title", "");
+  BeginWindow("Case", false);
   const std::string current = std::filesystem::path(case_path_).stem().string();
   if (ImGui::BeginCombo("Case", current.c_str())) {
     for (const char* c : kCases) {
-      if (ImGui::Selectable(c, current == c)) {
-        const std::string path = std::filesystem::path(case_path_).parent_path().string() + "/" + c + ".toml";
-        try {
-          const Case loaded = LoadCase(path);
-          engine_.Send({EngineCommand::kReset, 0, -1, std::make_shared<Params>(loaded.params)});
-          ResetTo(path, loaded.params);
-          Log("loaded " + path);
-        } catch (const CaseError& e) {
-          Log(std::string("error: ") + e.what());
-        }
-      }
+      if (ImGui::Selectable(c, current == c))
+        Load((std::filesystem::path(case_path_).parent_path() / (std::string(c) + ".toml")).string(), {});
       Track(c, c);
     }
     ImGui::EndCombo();
   }
   Track("Case", current);
+  ImGui::InputText("Case file", case_file_, sizeof case_file_, ImGuiInputTextFlags_AutoSelectAll);
+  Track("Case file", case_file_);
+  if (ImGui::Button("Load")) Load(case_file_, {});
+  Track("Load", "");
+  ImGui::SameLine();
   if (ImGui::Button("Reset")) {
     engine_.Send({EngineCommand::kReset, 0, -1, std::make_shared<Params>(params_)});
-    ResetTo("", params_);
+    ResetTo("", {}, params_);
     Log("reset");
   }
   Track("Reset", "");
-  ImGui::End();
+  EndWindow(false);
 }
 
 void Panels::ParametersPanel() {
-  ImGui::SetNextWindowPos(ImVec2(10, 110), ImGuiCond_Always);
-  ImGui::Begin("Parameters", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
-  if (ImGui::SliderFloat("Contact angle", &contact_angle_, 1.0f, 179.0f, "%.1f deg")) {
-    engine_.Send({EngineCommand::kSetContactAngle, contact_angle_});
+  BeginWindow("Parameters", false);
+  // 240 pixels wide: under a degree a pixel, so a drag reaches every whole degree.
+  ImGui::PushItemWidth(240);
+  if (ImGui::SliderFloat("Contact angle", &contact_angle_, 1.0f, 179.0f, "%.0f deg")) {
+    Send({EngineCommand::kSetContactAngle, contact_angle_}, true);
     Log("contact angle " + Str(contact_angle_) + " deg");
   }
-  Track("Contact angle", Str(contact_angle_));
+  TrackSlider("Contact angle", Str(contact_angle_), 1.0f, 179.0f);
   if (ImGui::SliderFloat("Surface tension", &sigma_, 0.001f, 0.2f, "%.4f N/m")) {
-    engine_.Send({EngineCommand::kSetSurfaceTension, sigma_});
+    Send({EngineCommand::kSetSurfaceTension, sigma_}, true);
     Log("surface tension " + Str(sigma_) + " N/m");
   }
-  Track("Surface tension", Str(sigma_));
+  TrackSlider("Surface tension", Str(sigma_), 0.001f, 0.2f);
+  // The shear flow exists only in cases with a shear event; before it, a new peak is what the
+  // event will impose; after it, the flow is imposed again at once with the new peak.
+  ImGui::BeginDisabled(params_.events.empty());
+  if (ImGui::SliderFloat("Shear peak", &shear_peak_, 0.0f, 3.0f, "%.2f m/s")) {
+    Send({EngineCommand::kSetShearPeak, shear_peak_}, true);
+    Log("shear peak " + Str(shear_peak_) + " m/s");
+  }
+  ImGui::EndDisabled();
+  TrackSlider("Shear peak", Str(shear_peak_), 0.0f, 3.0f);
   if (ImGui::SliderFloat("Damping", &damping_, 0.0f, 2e4f, "%.0f 1/s")) {
-    engine_.Send({EngineCommand::kSetDamping, damping_});
+    Send({EngineCommand::kSetDamping, damping_}, true);
     Log("damping " + Str(damping_) + " 1/s");
   }
-  Track("Damping", Str(damping_));
-  ImGui::End();
+  TrackSlider("Damping", Str(damping_), 0.0f, 2e4f);
+  // A new particle spacing builds the case again (from time 0), keeping the live changes.
+  ImGui::SliderFloat("Spacing", &dx_um_, 2.0f, 20.0f, "%.2f um");
+  if (ImGui::IsItemDeactivatedAfterEdit()) {
+    std::vector<std::string> overrides = overrides_;
+    overrides.push_back("particles.dx=" + Str(dx_um_ * 1e-6));
+    try {
+      const Case loaded = LoadCase(case_path_, overrides);
+      engine_.Send({EngineCommand::kReset, 0, -1, std::make_shared<Params>(loaded.params)});
+      for (const auto& [kind, c] : live_) engine_.Send(c);
+      params_ = loaded.params;
+      plots_.Clear();
+      playing_ = false;
+      Log("spacing " + Str(dx_um_) + " um: reset");
+    } catch (const CaseError& e) {
+      Log(std::string("error: ") + e.what());
+      dx_um_ = static_cast<float>(params_.dx * 1e6);
+    }
+  }
+  TrackSlider("Spacing", Str(dx_um_), 2.0f, 20.0f);
+  ImGui::PopItemWidth();
+  EndWindow(false);
 }
 
 void Panels::RunPanel(const EngineStatus& status) {
-  ImGui::SetNextWindowPos(ImVec2(10, 230), ImGuiCond_Always);
-  ImGui::Begin("Run", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+  BeginWindow("Run", false);
   if (ImGui::Button("Play")) {
     playing_ = true;
     Log("play");
@@ -141,84 +241,28 @@ void Panels::RunPanel(const EngineStatus& status) {
     playing_ = false;
     stop_at_.reset();
   }
+  if (playing_ && status.time >= params_.t_end) {
+    playing_ = false;
+    Log("reached time.end");
+  }
   ImGui::Text("t = %.4f ms, step %lld", status.time * 1e3, static_cast<long long>(status.step));
   Track("Time", Str(status.time));
   ImGui::Text("%s", playing_ ? "playing" : "paused");
   Track("State", playing_ ? "playing" : "paused");
+  if (show_speed_) {
+    ImGui::SameLine();
+    ImGui::Text(", %.0f steps/s", status.steps_per_second);
+  }
   if (!status.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", status.error.c_str());
-  ImGui::End();
-}
-
-void Panels::ViewPanel(const EngineStatus& status) {
-  ImGui::SetNextWindowPos(ImVec2(10, 365), ImGuiCond_Always);
-  ImGui::Begin("View", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
-  const char* mode = kColourModeNames[static_cast<int>(view_.mode)];
-  if (ImGui::BeginCombo("Mode", mode)) {
-    for (size_t k = 0; k < kColourModeNames.size(); ++k) {
-      if (ImGui::Selectable(kColourModeNames[k], static_cast<int>(k) == static_cast<int>(view_.mode))) {
-        view_.mode = static_cast<ColourMode>(k);
-        Log(std::string("mode ") + kColourModeNames[k]);
-      }
-      Track(kColourModeNames[k], kColourModeNames[k]);
-    }
-    ImGui::EndCombo();
-  }
-  Track("Mode", kColourModeNames[static_cast<int>(view_.mode)]);
-  const char* zooms[] = {"whole domain", "contact line"};
-  if (ImGui::BeginCombo("Zoom", zooms[zoom_])) {
-    for (int k = 0; k < 2; ++k) {
-      if (ImGui::Selectable(zooms[k], zoom_ == k)) zoom_ = k;
-      Track(zooms[k], zooms[k]);
-    }
-    ImGui::EndCombo();
-  }
-  Track("Zoom", zooms[zoom_]);
-  // The contact line: the right end of a drop's base, or where the meniscus meets the left
-  // wall; a window 16 kernel supports wide with the frame's aspect.
-  view_.zoom.reset();
-  if (zoom_ == 1) {
-    const Params& p = params_;
-    const double half_w = 8 * 2 * p.h(), half_h = half_w * view_.height / view_.width;
-    Vec2 at(NAN, NAN);
-    if (p.diagnostics == DiagnosticsKind::kDrop)
-      at = Vec2(status.diagnostics.Get("centroid_x") + 0.5 * status.diagnostics.Get("contact_length"), p.domain_min.y());
-    if (p.diagnostics == DiagnosticsKind::kMeniscus)
-      at = Vec2(p.domain_min.x(), p.meniscus_level + status.diagnostics.Get("rise_left"));
-    if (at.allFinite()) view_.zoom = WorldRect{at.x() - half_w, at.y() - half_h, at.x() + half_w, at.y() + half_h};
-  }
-  ImGui::Checkbox("Interface", &view_.overlays[kOverlayInterface]);
-  Track("Interface", view_.overlays[kOverlayInterface] ? "on" : "off");
-  ImGui::Checkbox("Caption", &view_.overlays[kOverlayCaption]);
-  Track("Caption", view_.overlays[kOverlayCaption] ? "on" : "off");
-  ImGui::End();
-}
-
-void Panels::PlotsPanel(const EngineStatus& status, double reference) {
-  if (!status.diagnostics.names.empty()) {
-    plotted_ = status.diagnostics.names.front();
-    const double v = status.diagnostics.values.front();
-    if (std::isfinite(v) && (history_.empty() || status.step > 0)) history_.push_back(static_cast<float>(v));
-    if (history_.size() > 600) history_.erase(history_.begin());
-  }
-  const ImVec2 size = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(size.x - 330, 10), ImGuiCond_Always);
-  ImGui::Begin("Plots", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
-  if (!history_.empty()) {
-    const float last = history_.back();
-    ImGui::PlotLines(plotted_.c_str(), history_.data(), static_cast<int>(history_.size()), 0, nullptr,
-                     FLT_MAX, FLT_MAX, ImVec2(220, 80));
-    ImGui::Text("%s = %.4g (reference %.4g)", plotted_.c_str(), last, reference);
-  } else {
-    ImGui::Text("no diagnostics yet");
-  }
-  ImGui::End();
+  EndWindow(false);
 }
 
 void Panels::LogPanel() {
   const ImVec2 size = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(size.x - 330, size.y - 130), ImGuiCond_Always);
+  ImGui::SetNextWindowPos(ImVec2(size.x - 10, size.y - 10), ImGuiCond_Always, ImVec2(1, 1));
   ImGui::SetNextWindowSize(ImVec2(320, 120), ImGuiCond_Always);
   ImGui::Begin("Log");
+  Track("Log##title", "");
   const size_t from = log_.size() > 5 ? log_.size() - 5 : 0;
   for (size_t k = from; k < log_.size(); ++k) ImGui::TextUnformatted(log_[k].c_str());
   ImGui::End();

@@ -2,6 +2,8 @@
 
 #include <imgui.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <deque>
@@ -79,6 +81,7 @@ class Session {
   }
   ~Session() {
     if (mp4_) mp4_->Close();
+    if (png_) png_->Finish();
     if (ImGui::GetCurrentContext()) ImGui::DestroyContext();
   }
 
@@ -111,7 +114,11 @@ class Session {
   const WidgetInfo& Widget(const std::string& label) const {
     const auto it = panels_->widgets().find(label);
     if (it == panels_->widgets().end()) Fail("no widget \"" + label + "\" on screen");
-    return it->second;
+    const WidgetInfo& w = it->second;
+    if (w.min.x < 0 || w.min.y < 0 || w.max.x > view_.width || w.max.y > view_.height)
+      Fail("widget \"" + label + "\" lies outside the " + std::to_string(view_.width) + "x" +
+           std::to_string(view_.height) + " frame: the panels need a larger --size (1280x720 holds them all)");
+    return w;
   }
 
   ImVec2 Centre(const std::string& label) const {
@@ -124,6 +131,54 @@ class Session {
     Frame(Input::At(c));
     Frame(Input::At(c, true, ctrl));
     Frame(Input::At(c, false, ctrl));
+  }
+
+  // A slider is ctrl-clicked (it becomes a text field, all selected); a text field is clicked
+  // (it selects all on focus). Then VALUE is typed and Enter pressed.
+  void TypeInto(const std::string& label, const std::string& text) {
+    Click(label, /*ctrl=*/Widget(label).slider);
+    Input type;
+    type.chars = text;
+    Frame(type);
+    Input enter;
+    enter.enter = true;
+    Frame(enter);
+    Frame({});
+  }
+
+  // Where on a slider's frame the grab sits for value v: ImGui's slider keeps a 2-pixel
+  // padding and half a grab at each end.
+  static float SliderX(const WidgetInfo& w, double v) {
+    const float grab = ImGui::GetStyle().GrabMinSize, usable = w.frame_x1 - w.frame_x0 - 4 - grab;
+    const double t = std::clamp((v - w.v_min) / (w.v_max - w.v_min), 0.0, 1.0);
+    return static_cast<float>(w.frame_x0 + 2 + 0.5 * grab + t * usable);
+  }
+
+  // Press on the slider's grab, move the mouse to the value over a few frames (the value
+  // follows, and so does the engine), correct by what the slider shows, release. A value
+  // between two pixels' values stays out of reach, as it would for a person.
+  void Drag(const std::string& label, double target) {
+    const WidgetInfo start = Widget(label);
+    if (!start.slider) Fail("\"" + label + "\" is not a slider");
+    const float y = std::floor(0.5f * (start.min.y + start.max.y));
+    float x = SliderX(start, std::atof(start.value.c_str()));
+    Frame(Input::At(ImVec2(x, y)));
+    Frame(Input::At(ImVec2(x, y), true));
+    const float x1 = SliderX(start, target);
+    constexpr int kMoves = 8;
+    for (int k = 1; k <= kMoves; ++k) Frame(Input::At(ImVec2(x + (x1 - x) * k / kMoves, y), true));
+    x = x1;
+    // ImGui puts the mouse on whole pixels, so the correction moves by whole pixels.
+    const double per_pixel = (start.v_max - start.v_min) / (start.frame_x1 - start.frame_x0 - 4 - ImGui::GetStyle().GrabMinSize);
+    for (int k = 0; k < 6; ++k) {
+      const double shown = std::atof(Widget(label).value.c_str());
+      if (std::abs(shown - target) <= 1e-6 * std::max(1.0, std::abs(target))) break;
+      const double pixels = std::round((target - shown) / per_pixel);
+      x = std::floor(x) + static_cast<float>(pixels != 0 ? pixels : (target > shown ? 1 : -1));
+      Frame(Input::At(ImVec2(x, y), true));
+    }
+    Frame(Input::At(ImVec2(x, y)));
+    Frame({});
   }
 
   // Returns true on quit.
@@ -143,14 +198,12 @@ class Session {
       Frame({});
     } else if (cmd == "set") {
       need(3, "set \"LABEL\" VALUE");
-      Click(w[1], /*ctrl=*/true);  // ctrl-click turns a slider into a text field, all selected
-      Input type;
-      type.chars = w[2];
-      Frame(type);
-      Input enter;
-      enter.enter = true;
-      Frame(enter);
-      Frame({});
+      TypeInto(w[1], w[2]);
+    } else if (cmd == "drag") {
+      need(3, "drag \"LABEL\" VALUE");
+      double v = 0;
+      if (!(std::istringstream(w[2]) >> v)) Fail("expected a number to drag to, got " + w[2]);
+      Drag(w[1], v);
     } else if (cmd == "select") {
       need(3, "select \"LABEL\" \"ITEM\"");
       Click(w[1]);
@@ -167,13 +220,11 @@ class Session {
       panels_->Log("screenshot " + w[1]);
     } else if (cmd == "record") {
       if (w.size() == 3 && w[1] == "start") {
-        std::string error;
-        mp4_ = Mp4Writer::Open(Output(w[2]), view_.width, view_.height, 30, &error);
-        if (!mp4_) Fail(error);
+        RecordStart(w[2]);
       } else if (w.size() == 2 && w[1] == "stop") {
-        if (!mp4_) Fail("record stop without record start");
-        mp4_->Close();
-        mp4_.reset();
+        if (!recording()) Fail("record stop without record start");
+        Click("Stop recording");
+        Frame({});
       } else {
         Fail("expected: record start FILE | record stop");
       }
@@ -187,7 +238,7 @@ class Session {
     } else if (cmd == "show") {
       if (w.size() != 3 || w[1] != "panels" || (w[2] != "on" && w[2] != "off"))
         Fail("expected: show panels on|off");
-      show_panels_ = w[2] == "on";
+      if (Widget("Panels in frames").value != w[2]) Click("Panels in frames");
       Frame({});
     } else if (cmd == "quit") {
       return true;
@@ -214,7 +265,7 @@ class Session {
     } catch (const CaseError& e) {
       Fail(e.what());
     }
-    frame_dt_ = c.params.output_interval;
+    t_end_ = c.params.t_end;
     if (!engine_) {
       engine_ = std::make_unique<EngineThread>(c.params, /*start_paused=*/true,
                                                /*publish_while_running=*/false);
@@ -222,7 +273,7 @@ class Session {
     } else {
       engine_->Send({EngineCommand::kReset, 0, -1, std::make_shared<Params>(c.params)});
     }
-    panels_->ResetTo(path, c.params);
+    panels_->ResetTo(path, overrides, c.params);
     panels_->Log("loaded " + path);
     view_.case_name = c.name;
     engine_->WaitIdle();
@@ -239,6 +290,7 @@ class Session {
       for (int k = 0; k < n; ++k) Frame({});
     } else if (what.rfind("t=", 0) == 0) {
       const double t = std::atof(what.c_str() + 2);
+      if (t > t_end_ + 1e-12) Fail("wait " + what + " is past the case's time.end, " + std::to_string(t_end_) + " s");
       if (!panels_->playing()) Fail("wait " + what + " while paused would never end: click \"Play\" first");
       while (engine_->Status().time < t - 1e-12) {
         if (!engine_->Status().error.empty()) Fail("the run blew up: " + engine_->Status().error);
@@ -263,7 +315,7 @@ class Session {
   }
 
   // The value an expectation names: `time`, `step`, `engine.contact_angle`,
-  // `engine.surface_tension`, a diagnostic of the case, or else a widget's shown value.
+  // `engine.surface_tension`, `engine.damping`, `engine.dx`, `engine.shear_peak`, a diagnostic of the case, or else a widget's shown value.
   bool EngineValue(const std::string& name, double& v) const {
     const EngineStatus s = engine_->Status();
     const Params p = engine_->CurrentParams();
@@ -272,6 +324,9 @@ class Session {
     else if (name == "engine.contact_angle")
       v = p.ShownContactAngle();
     else if (name == "engine.surface_tension") v = p.sigma;
+    else if (name == "engine.damping") v = p.damping_rate;
+    else if (name == "engine.dx") v = p.dx;
+    else if (name == "engine.shear_peak" && !p.events.empty()) v = p.events.front().peak_speed;
     else if (std::isfinite(s.diagnostics.Get(name))) v = s.diagnostics.Get(name);
     else return false;
     return true;
@@ -311,6 +366,53 @@ class Session {
     if (!ok) Fail("expected " + name + " " + op + " " + w[3] + ", it is " + shown);
   }
 
+  bool recording() const { return mp4_ || png_; }
+
+  // Drives the Record panel as a person would: MP4 for a FILE ending in .mp4, else a folder of
+  // PNG frames; the path typed in; Record clicked.
+  void RecordStart(const std::string& file) {
+    if (recording()) Fail("record start while recording: record stop first");
+    const bool mp4 = file.size() > 4 && file.compare(file.size() - 4, 4, ".mp4") == 0;
+    if (Widget("MP4").value != (mp4 ? "on" : "off")) Click("MP4");
+    if (Widget("PNG").value != (mp4 ? "off" : "on")) Click("PNG");
+    TypeInto("Path", mp4 ? file.substr(0, file.size() - 4) : file);
+    Click("Record");
+    Frame({});
+    if (!recording()) Fail("recording did not start: " + record_error_);
+  }
+
+  void StartRecording() {
+    const RecordSettings& r = panels_->record_settings();
+    std::string base = r.path;
+    if (base.size() > 4 && base.compare(base.size() - 4, 4, ".mp4") == 0) base.resize(base.size() - 4);
+    record_error_.clear();
+    if (base.empty() || (!r.mp4 && !r.png)) {
+      record_error_ = base.empty() ? "Path is empty" : "choose MP4 or PNG";
+    } else {
+      if (r.mp4) {
+        mp4_ = Mp4Writer::Open(Output(base + ".mp4"), view_.width, view_.height, r.fps, &record_error_);
+      }
+      if (r.png && record_error_.empty()) {
+        std::error_code ec;
+        std::filesystem::create_directories(Output(base), ec);
+        if (ec) record_error_ = "cannot make " + Output(base) + ": " + ec.message();
+        else png_ = std::make_unique<PngSequenceWriter>(Output(base), 1);
+      }
+      if (!record_error_.empty()) StopRecording();
+    }
+    png_frames_ = 0;
+    panels_->SetRecording(recording(), 0, record_error_);
+  }
+
+  void StopRecording() {
+    const long long frames = mp4_ ? mp4_->frames() : png_frames_;
+    if (mp4_ && !mp4_->Close()) record_error_ = "the MP4 could not be finished";
+    if (png_ && !png_->Finish()) record_error_ = "a PNG frame could not be written";
+    mp4_.reset();
+    png_.reset();
+    panels_->SetRecording(false, frames, record_error_);
+  }
+
   void Frame(const Input& in) {
     ImGuiIO& io = ImGui::GetIO();
     io.MousePos = in.pos;
@@ -321,29 +423,50 @@ class Session {
     ImGui::NewFrame();
     const EngineStatus status = engine_->Status();
     // The reference follows the parameters as the panels change them.
-    const Diagnostics reference = ReferenceAnswers(engine_->CurrentParams(), n_main_);
-    panels_->Draw(status, reference.Get(status.diagnostics.names.empty() ? "" : status.diagnostics.names.front()));
+    panels_->Draw(status, ReferenceAnswers(engine_->CurrentParams(), n_main_));
     ImGui::Render();
-    if (panels_->playing()) engine_->Send({EngineCommand::kRunUntil, status.time + frame_dt_});
+    if (const auto request = panels_->TakeRecordRequest()) {
+      if (*request) StartRecording();
+      else StopRecording();
+    }
+    if (panels_->playing()) engine_->Send({EngineCommand::kRunUntil, status.time + panels_->frame_interval()});
+    const auto wait_start = std::chrono::steady_clock::now();
     engine_->WaitIdle();
+    engine_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - wait_start).count();
     const Snapshot snap = engine_->LatestSnapshot();
     const Params p = engine_->CurrentParams();
     view_.contact_angle_deg = p.ShownContactAngle();
-    frame_ = renderer_->Render(snap, view_, show_panels_ ? ImGui::GetDrawData() : nullptr);
+    frame_ = renderer_->Render(snap, view_, panels_->show_panels() ? ImGui::GetDrawData() : nullptr);
+    ++frames_;
     if (mp4_) mp4_->Write(frame_.rgba);
+    if (png_) png_->Write(png_frames_++, frame_.width, frame_.height, frame_.rgba);
+    if (recording()) panels_->SetRecording(true, mp4_ ? mp4_->frames() : png_frames_);
   }
 
+ public:
+  // What the session cost (for the benchmark): frames, engine steps, wall time, and of it the
+  // time the engine was stepping (the rest is panels, drawing and encoding: lock-step).
+  void PrintSummary(double seconds) const {
+    const long long steps = engine_ ? engine_->Status().step : 0;
+    std::fprintf(stderr, "session: %lld frames, %lld steps in %.2f s: %.1f steps/s; engine stepping %.2f s\n",
+                 frames_, steps, seconds, steps / std::max(seconds, 1e-9), engine_seconds_);
+  }
+
+ private:
   std::string file_, out_;
   int line_ = 0;
   View view_;
-  double frame_dt_ = 0;
-  bool show_panels_ = true;
+  double t_end_ = 0;
+  long long frames_ = 0, png_frames_ = 0;
+  double engine_seconds_ = 0;
+  std::string record_error_;
   int n_main_ = 0;
   double marked_time_ = 0, marked_step_ = 0;
   std::unique_ptr<FrameRenderer> renderer_;
   std::unique_ptr<EngineThread> engine_;
   std::unique_ptr<Panels> panels_;
   std::unique_ptr<Mp4Writer> mp4_;
+  std::unique_ptr<PngSequenceWriter> png_;
   droplab::Frame frame_;
 };
 
@@ -380,7 +503,9 @@ int SessionCommand(int argc, char** argv) {
     std::string text;
     for (int n = 1; std::getline(in, text); ++n) lines.push_back({n, Split(text, n, script)});
     Session session(script, width, height, out);
+    const auto start = std::chrono::steady_clock::now();
     session.Run(lines);
+    session.PrintSummary(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "droplab: %s\n", e.what());
     return 1;

@@ -2,7 +2,8 @@
 // `droplab session SCRIPT [--size WxH] [--out DIR]`: runs the application with no display,
 // driven by a script that uses the panels as a person would, through ImGui's mouse and keyboard
 // input. The session runs in lock-step on simulated time: while playing, every frame advances the
-// simulation by the case's output interval, so the same script gives the same frames.
+// simulation by the frame interval (the case's output interval unless the Record panel changes
+// it), so the same script gives the same frames.
 // Script commands (one a line, # comments; labels in double quotes) are documented in
 // app/README.md.
 namespace droplab {

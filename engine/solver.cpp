@@ -80,6 +80,13 @@ void Solver::SetDamping(double rate) {
   params_.damping_until = params_.t_end;
 }
 
+void Solver::SetShearPeak(double peak_speed) {
+  for (size_t e = 0; e < params_.events.size(); ++e) {
+    params_.events[e].peak_speed = peak_speed;
+    if (event_done_[e]) ApplyShearEvent(params_, params_.events[e], state_);
+  }
+}
+
 void Solver::Evaluate(double dt) {
   State& s = state_;
   StageTimer timer(profile_);

@@ -66,6 +66,9 @@ class Solver {
   void SetContactAngle(int side, double degrees);
   void SetSurfaceTension(double sigma);
   void SetDamping(double rate);  // 1/s, from now until time.end
+  // A new peak for every shear-flow event: one still to come will use it; one already past
+  // imposes its profile again at once, so the flow changes now.
+  void SetShearPeak(double peak_speed);
 
  private:
   void Evaluate(double dt);  // advances density by dt, then all forces

@@ -8,4 +8,4 @@ cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDROPLAB_BENCH=OFF \
   -DCMAKE_CXX_FLAGS="-fsanitize=thread" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" >/dev/null
 cmake --build build-tsan -j"$(nproc)" --target app_tests
 DROPLAB_SOURCE_DIR="$PWD" OMP_NUM_THREADS=1 TSAN_OPTIONS="halt_on_error=1 report_signal_unsafe=0" \
-  build-tsan/tests/app_tests --gtest_filter='EngineThread.*:Session.PauseStopsTimeAndStepTakesOneStep:Session.BadScripts*'
+  build-tsan/tests/app_tests --gtest_filter='EngineThread.*:Session.PauseStopsTimeAndStepTakesOneStep:Session.BadScripts*:Session.RecordPanelPlotsAndSpacing'

@@ -5,6 +5,7 @@
 #   solver speed             build/bench/droplab_bench
 #   render speed             build/bench/droplab_render_bench
 #   recording overhead       droplab run against droplab record of each paper case
+#   session speed            droplab run against droplab session of the wetting case
 #   case-file keys           build/app/droplab keys
 # Each table is replaced between its <!-- NAME:begin --> and <!-- NAME:end --> markers.
 set -euo pipefail
@@ -85,4 +86,21 @@ machine="$(lscpu | sed -n 's/^Model name: *//p' | head -n1), $(nproc) cores"
       printf "| %s | %.3g | %s | %.1f | %.1f | %.2f |\n", c, e * 1e3, f, b - a, d - b, (d - b) / (b - a) }'
   done
 } | replace README.md recording
+{
+  echo "Measured on $machine, $(date -u +%Y-%m-%d), by \`scripts/update-tables.sh\`: the wetting case"
+  echo "(0.6 ms) run bare, then as a session with the panels drawn into every 1280x720 frame"
+  echo "(\`bench/wetting.session\`), then the teaching demo, which also drags the contact angle and"
+  echo "records an MP4. Sessions run in lock-step: the engine waits while a frame is drawn."
+  echo
+  echo "| run | steps | wall (s) | steps/s | engine stepping (s) |"
+  echo "| --- | --- | --- | --- | --- |"
+  build/app/droplab run cases/wetting.toml --quiet --out out/session_speed/run
+  sed -n 's/.*"steps": \([0-9]*\).*/\1/p; s/.*"wall_time": \([0-9.]*\).*/\1/p' out/session_speed/run/summary.json |
+    paste - - | awk '{ printf "| droplab run | %d | %.1f | %.0f | %.1f |\n", $1, $2, $1 / $2, $2 }'
+  for s in bench/wetting.session cases/sessions/teaching.session; do
+    build/app/droplab session "$s" --out out/session_speed 2>&1 |
+      sed -n 's/^session: [0-9]* frames, \([0-9]*\) steps in \([0-9.]*\) s: \([0-9.]*\) steps\/s; engine stepping \([0-9.]*\) s$/\1 \2 \3 \4/p' |
+      awk -v s="$s" '{ printf "| droplab session %s | %d | %.1f | %.0f | %.1f |\n", s, $1, $2, $3, $4 }'
+  done
+} | replace README.md session_speed
 echo "tables updated" >&2

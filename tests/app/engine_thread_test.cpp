@@ -52,5 +52,26 @@ TEST(EngineThread, RunUntilPausesAtThatTime) {
   EXPECT_DOUBLE_EQ(engine.Status().time, 5e-6);
 }
 
+// A run until a time past time.end stops at the end and goes idle (it once waited forever).
+TEST(EngineThread, RunUntilPastTheEndStopsAtTheEnd) {
+  Params p = Wetting();
+  p.t_end = 4e-6;
+  EngineThread engine(p, /*start_paused=*/true);
+  engine.Send({EngineCommand::kRunUntil, 1.0});
+  engine.WaitIdle();
+  EXPECT_DOUBLE_EQ(engine.Status().time, 4e-6);
+  EXPECT_TRUE(engine.Status().paused);
+}
+
+// A new shear peak before the event is what the event imposes.
+TEST(EngineThread, ShearPeakReachesThePendingEvent) {
+  Params p = LoadCase(test::CasePath("shear")).params;
+  EngineThread engine(p, /*start_paused=*/true);
+  engine.Send({EngineCommand::kSetShearPeak, 0.5});
+  engine.WaitIdle();
+  ASSERT_EQ(engine.CurrentParams().events.size(), 1u);
+  EXPECT_EQ(engine.CurrentParams().events[0].peak_speed, 0.5);
+}
+
 }  // namespace
 }  // namespace droplab

@@ -64,8 +64,9 @@ click "Play"
 wait t=0.2e-3
 expect engine.contact_angle == 60
 expect contact_length > 0.2e-3
-set "Contact angle" 120
+drag "Contact angle" 120
 expect engine.contact_angle == 120
+expect "Contact angle" == 120
 wait t=0.4e-3
 expect contact_length < 0.17e-3
 )", fs::temp_directory_path() / "droplab_session_slider");
@@ -73,8 +74,9 @@ expect contact_length < 0.17e-3
 }
 
 TEST(Session, PauseStopsTimeAndStepTakesOneStep) {
+  // A short frame interval (a few steps a frame) keeps the ThreadSanitizer run of this short.
   const Result r = RunScript("pause", R"(
-load CASE
+load CASE time.output_interval=1e-6
 expect step == 0
 click "Step"
 expect step == 1
@@ -116,23 +118,59 @@ screenshot off.png
 )";
   const fs::path a = fs::temp_directory_path() / "droplab_session_shot_a";
   const fs::path b = fs::temp_directory_path() / "droplab_session_shot_b";
-  ASSERT_EQ(RunScript("shot", script, a).code, 0);
-  ASSERT_EQ(RunScript("shot", script, b).code, 0);
+  ASSERT_EQ(RunScript("shot", script, a, "1280x720").code, 0);
+  ASSERT_EQ(RunScript("shot", script, b, "1280x720").code, 0);
   EXPECT_EQ(Slurp(a / "on.png"), Slurp(b / "on.png"));
   EXPECT_EQ(Slurp(a / "off.png"), Slurp(b / "off.png"));
-  // The "Run" panel's title bar starts at (10, 230): ImGui's dark title colour there with the
+  // The "Case" panel's title bar starts at (10, 10): ImGui's title colour there with the
   // panels, the scene without them.
   const std::vector<unsigned char> on = Pixels(a / "on.png"), off = Pixels(a / "off.png");
-  ASSERT_EQ(on.size(), 640u * 360 * 4);
-  const size_t at = (235 * 640 + 60) * 4;
+  ASSERT_EQ(on.size(), 1280u * 720 * 4);
+  const size_t at = (15 * 1280 + 80) * 4;
   EXPECT_NE(std::vector<unsigned char>(on.begin() + at, on.begin() + at + 3),
             std::vector<unsigned char>(off.begin() + at, off.begin() + at + 3));
-  // "Play" was clicked last, so Run is the focused window: ImGui's active title colour.
+  // "Play" was clicked last, so Run is the focused window and Case has the inactive colour.
   ImGui::CreateContext();
   ImGui::StyleColorsDark();
-  const ImVec4 title = ImGui::GetStyle().Colors[ImGuiCol_TitleBgActive];
+  const ImVec4 title = ImGui::GetStyle().Colors[ImGuiCol_TitleBg];
   ImGui::DestroyContext();
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(on[at + c], 255 * (&title.x)[c], 2) << c;
+}
+
+// The Record panel writes a PNG sequence; the Plots panel draws each curve with its reference
+// as a line (pixels of the reference colour inside the plots' column); a new spacing resets the
+// run and keeps the live contact angle.
+TEST(Session, RecordPanelPlotsAndSpacing) {
+  const fs::path out = fs::temp_directory_path() / "droplab_session_record";
+  const Result r = RunScript("record", R"(
+load CASE time.output_interval=1e-6
+record start frames
+click "Play"
+wait frames=3
+record stop
+screenshot plots.png
+expect "Record" == ""
+set "Contact angle" 90
+set "Spacing" 10
+expect engine.dx == 10e-6
+expect engine.contact_angle == 90
+expect step == 0
+expect "State" == paused
+)", out, "1280x720");
+  ASSERT_EQ(r.code, 0) << r.err;
+  int pngs = 0;
+  for (const auto& e : fs::directory_iterator(out / "frames")) pngs += e.path().extension() == ".png";
+  // the click frames, three waits and the stop click's frames, all while recording
+  EXPECT_GE(pngs, 6);
+  const std::vector<unsigned char> px = Pixels(out / "plots.png");
+  ASSERT_EQ(px.size(), 1280u * 720 * 4);
+  int reference = 0;
+  for (int y = 0; y < 400; ++y)
+    for (int x = 900; x < 1280; ++x) {
+      const unsigned char* p = &px[(y * 1280 + x) * 4];
+      reference += p[0] == 230 && p[1] == 159 && p[2] == 0;
+    }
+  EXPECT_GT(reference, 4 * 100);  // four dashed lines of about 190 pixels each
 }
 
 int CountFrames(const std::string& path) {
@@ -146,7 +184,7 @@ int CountFrames(const std::string& path) {
 
 TEST(Session, BadScriptsFailWithTheirLineAndLeaveAPlayableMovie) {
   const fs::path out = fs::temp_directory_path() / "droplab_session_bad";
-  Result r = RunScript("unknown", "load CASE\nrecord start m.mp4\nwait frames=3\nfrobnicate\n", out);
+  Result r = RunScript("unknown", "load CASE\nrecord start m.mp4\nwait frames=3\nfrobnicate\n", out, "1280x720");
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("unknown.session:4: unknown command 'frobnicate'"), std::string::npos) << r.err;
   EXPECT_GE(CountFrames((out / "m.mp4").string()), 3);
@@ -154,6 +192,10 @@ TEST(Session, BadScriptsFailWithTheirLineAndLeaveAPlayableMovie) {
   r = RunScript("widget", "load CASE\nclick \"Launch\"\n", out);
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("widget.session:2: no widget \"Launch\" on screen"), std::string::npos) << r.err;
+
+  r = RunScript("outside", "load CASE\nclick \"Record\"\n", out);  // 640x360 is too small for it
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("outside.session:2: widget \"Record\" lies outside the 640x360 frame"), std::string::npos) << r.err;
 
   r = RunScript("expect", "load CASE\nexpect engine.contact_angle == 45\n", out);
   EXPECT_EQ(r.code, 1);
