@@ -6,6 +6,7 @@
 #include <cstring>
 #include <string>
 
+#include "compare_command.h"
 #include "parameter_table.h"
 #include "record_command.h"
 #include "run_command.h"
@@ -24,8 +25,10 @@ constexpr const char* kUsage =
     "                 [--zoom X0,Y0,X1,Y1] [--threads N]\n"
     "      run a case and film it (modes: phase normal curvature pressure speed colour density;\n"
     "      overlays: interface normals forces velocity caption; default out/<case>/<case>.mp4)\n"
-    "  droplab session SCRIPT [--size WxH] [--out DIR]\n"
+    "  droplab session SCRIPT [--size WxH] [--out DIR] [--set KEY=VALUE]...\n"
     "      run a scripted session of the application with no display (app/README.md)\n"
+    "  droplab compare EXPECTED ACTUAL [--diff PATH] [--max-channel N] [--max-fraction F]\n"
+    "      compare two PNGs, or two folders of PNGs name by name; exit 0 same, 1 different, 2 unusable\n"
     "  droplab validate [--cases DIR] [--out DIR] [--threads N] [NAME...]\n"
     "      run the validation runs (tank_30 ... wetting_120) and print the accuracy table\n"
     "  droplab keys\n"
@@ -83,6 +86,7 @@ int main(int argc, char** argv) {
   if (cmd == "run") return Run(argc, argv);
   if (cmd == "record") return droplab::RecordCommand(argc, argv);
   if (cmd == "session") return droplab::SessionCommand(argc, argv);
+  if (cmd == "compare") return droplab::CompareCommand(argc, argv);
   if (cmd == "validate") return droplab::ValidateCommand(argc, argv);
   if (cmd == "keys") {
     std::fputs(droplab::CaseKeysMarkdown().c_str(), stdout);

@@ -5,6 +5,7 @@
 // are kept by label, so scripted sessions can aim at it and check it.
 #include <imgui.h>
 
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <string>
@@ -43,6 +44,11 @@ class Panels {
   bool playing() const { return playing_; }
   bool show_panels() const { return show_panels_; }
   double frame_interval() const { return frame_interval_; }  // s of simulated time a frame
+  // Where the next frame's stepping ends when playing: a frame interval on, or the Run panel's
+  // "Until" time if that comes first.
+  double NextFrameTime(double now) const {
+    return stop_at_ ? std::min(now + frame_interval_, *stop_at_) : now + frame_interval_;
+  }
   const RecordSettings& record_settings() const { return record_; }
   // true: start recording, false: stop; set by the Record panel's buttons, taken once.
   std::optional<bool> TakeRecordRequest();

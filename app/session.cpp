@@ -9,6 +9,7 @@
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -73,8 +74,8 @@ struct Input {  // one frame of synthetic input
 
 class Session {
  public:
-  Session(std::string file, int width, int height, std::string out)
-      : file_(std::move(file)), out_(std::move(out)) {
+  Session(std::string file, int width, int height, std::string out, std::vector<std::string> overrides)
+      : file_(std::move(file)), out_(std::move(out)), command_line_overrides_(std::move(overrides)) {
     view_.width = width;
     view_.height = height;
     view_.overlays[kOverlayInterface] = view_.overlays[kOverlayCaption] = true;
@@ -191,7 +192,10 @@ class Session {
     if (cmd != "load" && !engine_) Fail("no case loaded yet: start the script with load CASE");
     if (cmd == "load") {
       if (w.size() < 2) Fail("expected: load CASE [KEY=VALUE]...");
-      Load(w[1], std::vector<std::string>(w.begin() + 2, w.end()));
+      // The command line's --set overrides come after the script's, so they win.
+      std::vector<std::string> overrides(w.begin() + 2, w.end());
+      overrides.insert(overrides.end(), command_line_overrides_.begin(), command_line_overrides_.end());
+      Load(w[1], overrides);
     } else if (cmd == "click") {
       need(2, "click \"LABEL\"");
       Click(w[1]);
@@ -214,10 +218,8 @@ class Session {
       need(2, "wait t=SECONDS | wait frames=N | wait steady");
       Wait(w[1]);
     } else if (cmd == "screenshot") {
-      need(2, "screenshot FILE");
-      const std::string path = Output(w[1]);
-      if (!WritePng(path, frame_.width, frame_.height, frame_.rgba)) Fail("cannot write " + path);
-      panels_->Log("screenshot " + w[1]);
+      if (w.size() != 2 && w.size() != 3) Fail("expected: screenshot FILE [WxH]");
+      Screenshot(w[1], w.size() == 3 ? w[2] : "");
     } else if (cmd == "record") {
       if (w.size() == 3 && w[1] == "start") {
         RecordStart(w[2]);
@@ -366,6 +368,35 @@ class Session {
     if (!ok) Fail("expected " + name + " " + op + " " + w[3] + ", it is " + shown);
   }
 
+  // The current frame, or the same view of the same snapshot drawn again at another size
+  // (without the panels, which are laid out for the session's frame): small stills for
+  // regression checks.
+  void Screenshot(const std::string& name, const std::string& size) {
+    const droplab::Frame* shot = &frame_;
+    droplab::Frame resized;
+    if (!size.empty()) {
+      int width = 0, height = 0;
+      char tail = 0;
+      if (std::sscanf(size.c_str(), "%dx%d%c", &width, &height, &tail) != 2 || width < 16 || height < 16 ||
+          width > 8192 || height > 8192 || width % 2 || height % 2)
+        Fail("screenshot size: expected WxH, even, 16 to 8192, got " + size);
+      auto& renderer = small_renderers_[{width, height}];
+      if (!renderer) {
+        std::string error;
+        renderer = FrameRenderer::Create(width, height, &error);
+        if (!renderer) Fail("renderer: " + error);
+      }
+      View v = view_;
+      v.width = width;
+      v.height = height;
+      resized = renderer->Render(snapshot_, v, nullptr);
+      shot = &resized;
+    }
+    const std::string path = Output(name);
+    if (!WritePng(path, shot->width, shot->height, shot->rgba)) Fail("cannot write " + path);
+    panels_->Log("screenshot " + name);
+  }
+
   bool recording() const { return mp4_ || png_; }
 
   // Drives the Record panel as a person would: MP4 for a FILE ending in .mp4, else a folder of
@@ -429,14 +460,14 @@ class Session {
       if (*request) StartRecording();
       else StopRecording();
     }
-    if (panels_->playing()) engine_->Send({EngineCommand::kRunUntil, status.time + panels_->frame_interval()});
+    if (panels_->playing()) engine_->Send({EngineCommand::kRunUntil, panels_->NextFrameTime(status.time)});
     const auto wait_start = std::chrono::steady_clock::now();
     engine_->WaitIdle();
     engine_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - wait_start).count();
-    const Snapshot snap = engine_->LatestSnapshot();
+    snapshot_ = engine_->LatestSnapshot();
     const Params p = engine_->CurrentParams();
     view_.contact_angle_deg = p.ShownContactAngle();
-    frame_ = renderer_->Render(snap, view_, panels_->show_panels() ? ImGui::GetDrawData() : nullptr);
+    frame_ = renderer_->Render(snapshot_, view_, panels_->show_panels() ? ImGui::GetDrawData() : nullptr);
     ++frames_;
     if (mp4_) mp4_->Write(frame_.rgba);
     if (png_) png_->Write(png_frames_++, frame_.width, frame_.height, frame_.rgba);
@@ -454,6 +485,7 @@ class Session {
 
  private:
   std::string file_, out_;
+  std::vector<std::string> command_line_overrides_;  // --set, applied to every load
   int line_ = 0;
   View view_;
   double t_end_ = 0;
@@ -463,6 +495,8 @@ class Session {
   int n_main_ = 0;
   double marked_time_ = 0, marked_step_ = 0;
   std::unique_ptr<FrameRenderer> renderer_;
+  std::map<std::pair<int, int>, std::unique_ptr<FrameRenderer>> small_renderers_;
+  Snapshot snapshot_;  // the one the current frame shows
   std::unique_ptr<EngineThread> engine_;
   std::unique_ptr<Panels> panels_;
   std::unique_ptr<Mp4Writer> mp4_;
@@ -474,11 +508,14 @@ class Session {
 
 int SessionCommand(int argc, char** argv) {
   std::string script, out = "out/session";
+  std::vector<std::string> overrides;
   int width = 1280, height = 720;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--out" && i + 1 < argc) {
       out = argv[++i];
+    } else if (a == "--set" && i + 1 < argc) {
+      overrides.push_back(argv[++i]);
     } else if (a == "--size" && i + 1 < argc) {
       if (std::sscanf(argv[++i], "%dx%d", &width, &height) != 2 || width < 2 || height < 2 ||
           width > 8192 || height > 8192 || width % 2 || height % 2) {
@@ -502,7 +539,7 @@ int SessionCommand(int argc, char** argv) {
     std::vector<Line> lines;
     std::string text;
     for (int n = 1; std::getline(in, text); ++n) lines.push_back({n, Split(text, n, script)});
-    Session session(script, width, height, out);
+    Session session(script, width, height, out, overrides);
     const auto start = std::chrono::steady_clock::now();
     session.Run(lines);
     session.PrintSummary(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());

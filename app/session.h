@@ -1,5 +1,5 @@
 #pragma once
-// `droplab session SCRIPT [--size WxH] [--out DIR]`: runs the application with no display,
+// `droplab session SCRIPT [--size WxH] [--out DIR] [--set KEY=VALUE]...`: runs the application with no display,
 // driven by a script that uses the panels as a person would, through ImGui's mouse and keyboard
 // input. The session runs in lock-step on simulated time: while playing, every frame advances the
 // simulation by the frame interval (the case's output interval unless the Record panel changes

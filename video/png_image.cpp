@@ -1,0 +1,38 @@
+#include "png_image.h"
+
+#include <stb_image.h>  // compiled into Debian's libstb: no implementation here
+
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+namespace droplab {
+
+bool ReadPng(const std::string& path, Image& image, std::string* error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    *error = path + ": cannot open";
+    return false;
+  }
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  // stb_image reads many formats; a regression check compares PNGs only.
+  static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (bytes.size() < 8 || std::memcmp(bytes.data(), kSignature, 8) != 0) {
+    *error = path + ": not a PNG";
+    return false;
+  }
+  int w = 0, h = 0, n = 0;
+  unsigned char* data = stbi_load_from_memory(reinterpret_cast<const unsigned char*>(bytes.data()),
+                                              static_cast<int>(bytes.size()), &w, &h, &n, 4);
+  if (!data) {
+    *error = path + ": broken PNG (" + stbi_failure_reason() + ")";
+    return false;
+  }
+  image.width = w;
+  image.height = h;
+  image.rgba.assign(data, data + static_cast<size_t>(w) * h * 4);
+  stbi_image_free(data);
+  return true;
+}
+
+}  // namespace droplab
