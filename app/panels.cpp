@@ -105,7 +105,8 @@ void Panels::SetRecording(bool on, long long frames, const std::string& error) {
 
 void Panels::Draw(const EngineStatus& status, const Diagnostics& reference) {
   widgets_.clear();
-  next_y_[0] = next_y_[1] = 10;
+  next_y_[0] = 34;  // below the frame's caption, which starts at the top left
+  next_y_[1] = 10;
   if (!status.error.empty() && status.error != last_error_) Log("warning: " + status.error);
   last_error_ = status.error;
   plots_.Add(status.time, status.step, status.diagnostics);

@@ -99,7 +99,7 @@ class Panels {
   DiagnosticPlots plots_;
   std::vector<std::string> log_;
   std::map<std::string, WidgetInfo> widgets_;
-  float next_y_[2] = {10, 10};  // where the next window goes, left and right column
+  float next_y_[2] = {34, 10};  // where the next window goes, left and right column
 };
 
 }  // namespace droplab

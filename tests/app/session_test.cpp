@@ -30,7 +30,7 @@ struct Result {
 
 // Runs `script` (CASE stands for the wetting case's path) with output in `out`.
 Result RunScript(const std::string& name, std::string script, const fs::path& out,
-                 const std::string& size = "640x360") {
+                 const std::string& size = "1280x720") {
   for (size_t at; (at = script.find("CASE")) != std::string::npos;) script.replace(at, 4, test::CasePath("wetting"));
   const fs::path file = fs::temp_directory_path() / (name + ".session");
   std::ofstream(file) << script;
@@ -103,7 +103,7 @@ expect time == 1e-5
 expect "State" == paused
 select "Zoom" "contact line"
 expect "Zoom" == "contact line"
-)S", fs::temp_directory_path() / "droplab_session_until", "1280x720");
+)S", fs::temp_directory_path() / "droplab_session_until");
   EXPECT_EQ(r.code, 0) << r.err;
 }
 
@@ -118,15 +118,15 @@ screenshot off.png
 )";
   const fs::path a = fs::temp_directory_path() / "droplab_session_shot_a";
   const fs::path b = fs::temp_directory_path() / "droplab_session_shot_b";
-  ASSERT_EQ(RunScript("shot", script, a, "1280x720").code, 0);
-  ASSERT_EQ(RunScript("shot", script, b, "1280x720").code, 0);
+  ASSERT_EQ(RunScript("shot", script, a).code, 0);
+  ASSERT_EQ(RunScript("shot", script, b).code, 0);
   EXPECT_EQ(Slurp(a / "on.png"), Slurp(b / "on.png"));
   EXPECT_EQ(Slurp(a / "off.png"), Slurp(b / "off.png"));
-  // The "Case" panel's title bar starts at (10, 10): ImGui's title colour there with the
-  // panels, the scene without them.
+  // The "Case" panel's title bar starts at (10, 34), below the caption: ImGui's title colour
+  // there with the panels, the scene without them.
   const std::vector<unsigned char> on = Pixels(a / "on.png"), off = Pixels(a / "off.png");
   ASSERT_EQ(on.size(), 1280u * 720 * 4);
-  const size_t at = (15 * 1280 + 80) * 4;
+  const size_t at = (39 * 1280 + 80) * 4;
   EXPECT_NE(std::vector<unsigned char>(on.begin() + at, on.begin() + at + 3),
             std::vector<unsigned char>(off.begin() + at, off.begin() + at + 3));
   // "Play" was clicked last, so Run is the focused window and Case has the inactive colour.
@@ -156,7 +156,7 @@ expect engine.dx == 10e-6
 expect engine.contact_angle == 90
 expect step == 0
 expect "State" == paused
-)", out, "1280x720");
+)", out);
   ASSERT_EQ(r.code, 0) << r.err;
   int pngs = 0;
   for (const auto& e : fs::directory_iterator(out / "frames")) pngs += e.path().extension() == ".png";
@@ -184,7 +184,7 @@ int CountFrames(const std::string& path) {
 
 TEST(Session, BadScriptsFailWithTheirLineAndLeaveAPlayableMovie) {
   const fs::path out = fs::temp_directory_path() / "droplab_session_bad";
-  Result r = RunScript("unknown", "load CASE\nrecord start m.mp4\nwait frames=3\nfrobnicate\n", out, "1280x720");
+  Result r = RunScript("unknown", "load CASE\nrecord start m.mp4\nwait frames=3\nfrobnicate\n", out);
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("unknown.session:4: unknown command 'frobnicate'"), std::string::npos) << r.err;
   EXPECT_GE(CountFrames((out / "m.mp4").string()), 3);
@@ -193,7 +193,7 @@ TEST(Session, BadScriptsFailWithTheirLineAndLeaveAPlayableMovie) {
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("widget.session:2: no widget \"Launch\" on screen"), std::string::npos) << r.err;
 
-  r = RunScript("outside", "load CASE\nclick \"Record\"\n", out);  // 640x360 is too small for it
+  r = RunScript("outside", "load CASE\nclick \"Record\"\n", out, "640x360");  // too small for it
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("outside.session:2: widget \"Record\" lies outside the 640x360 frame"), std::string::npos) << r.err;
 
