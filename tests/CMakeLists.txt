@@ -26,7 +26,8 @@ target_link_libraries(app_tests PRIVATE PkgConfig::AVCODEC PkgConfig::AVFORMAT P
 # The interrupt test runs the real program in a child process.
 target_compile_definitions(app_tests PRIVATE DROPLAB_BIN="$<TARGET_FILE:droplab>")
 add_dependencies(app_tests droplab)
-droplab_test(render_tests render/renderer_test.cpp render/video_test.cpp render/compare_test.cpp)
+droplab_test(render_tests render/renderer_test.cpp render/video_test.cpp render/compare_test.cpp
+  render/grid_snapshot.cpp)
 target_link_libraries(render_tests PRIVATE PkgConfig::STB PkgConfig::AVCODEC PkgConfig::AVFORMAT
   PkgConfig::AVUTIL)
 # Golden frames (tests/golden/README.md): the sessions replayed and compared with the PNGs.

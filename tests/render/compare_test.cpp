@@ -8,6 +8,7 @@
 
 #include "app/compare_command.h"
 #include "golden/tolerance.h"
+#include "grid_snapshot.h"
 #include "render/colour_maps.h"
 #include "render/frame_renderer.h"
 #include "video/image_compare.h"
@@ -21,31 +22,7 @@ namespace fs = std::filesystem;
 // Particles of diameter dx = 1 every 2 units, oil in a disc, water around: moving one by a
 // diameter puts it where there was background.
 Snapshot Sparse() {
-  Snapshot s;
-  s.dx = 1.0;
-  s.h = 1.5;
-  s.domain_min = Vec2(0, 0);
-  s.domain_max = Vec2(48, 24);
-  s.phase_names = {"water", "oil"};
-  s.rest_density = {1000, 819};
-  for (int j = 0; j < 12; ++j)
-    for (int i = 0; i < 24; ++i) {
-      const Vec2 p(2 * i + 1, 2 * j + 1);
-      s.pos.push_back(p);
-      s.phase.push_back((p - Vec2(24, 12)).norm() < 7 ? 1 : 0);
-    }
-  s.n_fluid = static_cast<int>(s.pos.size());
-  const int n = s.n_fluid;
-  s.vel.assign(n, Vec2::Zero());
-  s.normal.assign(n, Vec2::Zero());
-  s.accel_surface.assign(n, Vec2::Zero());
-  s.pressure.assign(n, 0);
-  s.rho.assign(n, 1000);
-  s.cbar.assign(n, 0);
-  s.curvature.assign(n, 0);
-  s.reliable.assign(n, 0);
-  s.wall.assign(n, 0);
-  return s;
+  return test::GridSnapshot(24, 12, 2.0, [](const Vec2& p) { return (p - Vec2(24, 12)).norm() < 7 ? 1 : 0; }, false);
 }
 
 Image Render(const Snapshot& s) {

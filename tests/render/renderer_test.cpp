@@ -6,6 +6,7 @@
 #include <map>
 #include <numbers>
 
+#include "grid_snapshot.h"
 #include "render/colour_maps.h"
 #include "render/field_sampler.h"
 #include "render/frame_renderer.h"
@@ -16,36 +17,7 @@ namespace {
 // A 40 x 20 lattice of particles, dx = 1, phase 0 left half and phase 1 right half, one wall
 // row below.
 Snapshot Lattice() {
-  Snapshot s;
-  s.dx = 1.0;
-  s.h = 1.5;
-  s.domain_min = Vec2(0, 0);
-  s.domain_max = Vec2(40, 20);
-  s.phase_names = {"water", "oil"};
-  s.rest_density = {1000, 819};
-  for (int j = 0; j < 20; ++j)
-    for (int i = 0; i < 40; ++i) {
-      s.pos.emplace_back(i + 0.5, j + 0.5);
-      s.phase.push_back(i < 20 ? 0 : 1);
-    }
-  s.n_fluid = static_cast<int>(s.pos.size());
-  for (int i = 0; i < 40; ++i) {
-    s.pos.emplace_back(i + 0.5, -0.5);
-    s.phase.push_back(-1);
-  }
-  const int n = static_cast<int>(s.pos.size());
-  s.vel.assign(n, Vec2::Zero());
-  s.normal.assign(n, Vec2::Zero());
-  s.accel_surface.assign(n, Vec2::Zero());
-  s.pressure.assign(n, 0);
-  s.rho.assign(n, 1000);
-  s.cbar.assign(n, 0);
-  s.curvature.assign(n, 0);
-  s.reliable.assign(n, 0);
-  s.wall.assign(n, 0);
-  for (int i = s.n_fluid; i < n; ++i) s.wall[i] = 1;
-  for (int i = 0; i < s.n_fluid; ++i) s.cbar[i] = s.phase[i] == 1 ? 1.0 : 0.0;
-  return s;
+  return test::GridSnapshot(40, 20, 1.0, [](const Vec2& p) { return p.x() < 20 ? 0 : 1; }, true);
 }
 
 Rgb PixelAt(const Frame& f, const Vec2& p) {
