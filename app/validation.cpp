@@ -22,6 +22,15 @@ const std::vector<ValidationRun>& ValidationRuns() {
                    "side walls at " + s + " deg, neutral lid and floor (so the water cannot wet the "
                    "lid), drag 150/s against the 30-40 ms slosh, 60 ms, last fifth averaged"});
     }
+    // The same at twice the paper's resolution (dx = 31.25 um, four times the particles, about
+    // four minutes each): how the near-wall error shrinks with dx. Not run by the tests.
+    for (size_t k = 0; k < 3; ++k) {
+      ValidationRun fine = r[k];
+      fine.name += "_fine";
+      fine.overrides.push_back("particles.dx=31.25e-6");
+      fine.why += "; twice the paper's resolution";
+      r.push_back(fine);
+    }
     for (int a : {60, 90, 120}) {
       const std::string s = std::to_string(a);
       r.push_back({"wetting_" + s, "wetting",

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates the measured tables in README.md and the key reference in cases/README.md from
-# real runs on this machine (about 15 minutes on 2 cores):
+# real runs on this machine (about 30 minutes on 2 cores):
 #   accuracy and run times   build/app/droplab validate
 #   solver speed             build/bench/droplab_bench
 #   render speed             build/bench/droplab_render_bench
