@@ -59,23 +59,30 @@ void SeriesWriter::Write(double t, const Diagnostics& d) {
   std::fflush(file_);
 }
 
-Diagnostics Series::MeanFrom(double from) const {
-  Diagnostics mean;
-  if (rows.empty()) return mean;
+Series::Window Series::MeanFrom(double from) const {
+  Window w;
+  if (rows.empty()) return w;
+  Diagnostics& mean = w.mean;
   mean.names = rows.front().names;
   mean.values.assign(mean.names.size(), 0.0);
   std::vector<int> count(mean.names.size(), 0);
   for (size_t r = 0; r < rows.size(); ++r) {
     if (t[r] < from) continue;
+    ++w.rows;
     for (size_t k = 0; k < mean.names.size(); ++k) {
       if (!std::isfinite(rows[r].values[k])) continue;
       mean.values[k] += rows[r].values[k];
       ++count[k];
     }
   }
-  for (size_t k = 0; k < mean.names.size(); ++k)
+  for (size_t k = 0; k < mean.names.size(); ++k) {
     mean.values[k] = count[k] ? mean.values[k] / count[k] : NAN;
-  return mean;
+    if (count[k] < w.rows) {
+      w.undefined.names.push_back(mean.names[k]);
+      w.undefined.values.push_back(w.rows - count[k]);
+    }
+  }
+  return w;
 }
 
 void WriteFileAtomically(const std::string& path, const std::string& text) {
@@ -104,9 +111,12 @@ void WriteSummary(const std::string& path, const RunSummary& s) {
     << ",\n  \"particle_steps_per_second\": " << Json(s.particle_steps_per_second)
     << ",\n  \"threads\": " << s.threads << ",\n  \"final\": " << JsonObject(s.final_values, "  ")
     << ",\n  \"equilibrium_window\": {\"from\": " << Json(s.equilibrium_from)
-    << ", \"to\": " << Json(s.equilibrium_to) << ", \"meaning\": "
-    << JsonString("mean of the series.csv rows with from <= t <= to") << "}"
+    << ", \"to\": " << Json(s.equilibrium_to) << ", \"rows\": " << s.equilibrium_rows
+    << ", \"meaning\": "
+    << JsonString("mean of the series.csv rows with from <= t <= to where the value is defined")
+    << "}"
     << ",\n  \"equilibrium\": " << JsonObject(s.equilibrium, "  ")
+    << ",\n  \"equilibrium_undefined_rows\": " << JsonObject(s.equilibrium_undefined, "  ")
     << ",\n  \"reference\": " << JsonObject(s.reference, "  ") << "\n}\n";
   WriteFileAtomically(path, o.str());
 }

@@ -29,8 +29,14 @@ class SeriesWriter {
 struct Series {
   std::vector<double> t;
   std::vector<Diagnostics> rows;
-  // Mean of each diagnostic over rows with t >= from (NaN values skipped).
-  Diagnostics MeanFrom(double from) const;
+  // Mean of each diagnostic over rows with t >= from. A diagnostic can be undefined in a row
+  // (no 0.5 crossing of cbar where the tank's level is sought, say): those rows are left out
+  // of its mean and counted in `undefined`, so the summary can say so.
+  struct Window {
+    Diagnostics mean, undefined;  // undefined: rows without a value, for each diagnostic
+    int rows = 0;
+  };
+  Window MeanFrom(double from) const;
 };
 
 struct RunSummary {
@@ -41,7 +47,9 @@ struct RunSummary {
   int threads = 0;
   double sound_speed = 0, dx = 0;
   double equilibrium_from = 0, equilibrium_to = 0;
+  int equilibrium_rows = 0;
   Diagnostics final_values, equilibrium, reference;
+  Diagnostics equilibrium_undefined;  // only the diagnostics undefined in some window row
 };
 
 // Writes path atomically (temporary file, then rename). Throws std::runtime_error on failure.

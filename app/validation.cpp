@@ -104,8 +104,15 @@ int ValidateCommand(int argc, char** argv) {
       const bool angle = q.rfind("angle", 0) == 0;
       const double scale = angle ? 1.0 : 1e3;  // lengths in mm
       const char* unit = angle ? "deg" : "mm";
-      std::snprintf(row, sizeof row, "| %s | %s (%s) | %.4g | %.4g | %+.1f %% |\n", run->name.c_str(),
-                    q.c_str(), unit, m * scale, ref * scale, 100 * (m - ref) / std::abs(ref));
+      // A level that left the field of view (water at the lid) must not pass unseen.
+      const double undefined = s.equilibrium_undefined.Get(q);
+      char note[64] = "";
+      if (undefined > 0)
+        std::snprintf(note, sizeof note, " (undefined in %.0f of %d rows)", undefined,
+                      s.equilibrium_rows);
+      std::snprintf(row, sizeof row, "| %s | %s (%s) | %.4g%s | %.4g | %+.1f %% |\n",
+                    run->name.c_str(), q.c_str(), unit, m * scale, note, ref * scale,
+                    100 * (m - ref) / std::abs(ref));
       accuracy += row;
     }
     int particles = 0;

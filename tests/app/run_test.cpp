@@ -1,5 +1,6 @@
 // `droplab run`: the same bytes on 1 and 2 threads, a restart that continues, a blow-up that
-// stops with its time and step and leaves valid files.
+// stops with its time and step and leaves valid files, an equilibrium that says which rows it
+// could not use.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -7,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "app/outputs.h"
 #include "app/run_command.h"
 #include "engine/test_paths.h"
 
@@ -78,6 +80,35 @@ TEST(Run, BlowUpStopsWithTimeAndStepAndLeavesValidFiles) {
   ASSERT_FALSE(series.empty());
   EXPECT_EQ(series.back(), '\n');  // every row complete
   EXPECT_FALSE(fs::exists(out / "state.csv"));
+}
+
+TEST(Run, EquilibriumLeavesOutAndCountsUndefinedRows) {
+  Series series;
+  const double nan = std::nan("");
+  const double rise[] = {9.0, 1.0, nan, 3.0, nan};  // the first row is before the window
+  for (int r = 0; r < 5; ++r) {
+    series.t.push_back(r);
+    series.rows.push_back({{"rise_left", "level_centre"}, {rise[r], 2.0}});
+  }
+  const Series::Window w = series.MeanFrom(1.0);
+  EXPECT_EQ(w.rows, 4);
+  EXPECT_DOUBLE_EQ(w.mean.Get("rise_left"), 2.0);
+  EXPECT_DOUBLE_EQ(w.mean.Get("level_centre"), 2.0);
+  ASSERT_EQ(w.undefined.names.size(), 1u);
+  EXPECT_EQ(w.undefined.names[0], "rise_left");
+  EXPECT_EQ(w.undefined.values[0], 2.0);
+
+  RunSummary s;
+  s.equilibrium = w.mean;
+  s.equilibrium_rows = w.rows;
+  s.equilibrium_undefined = w.undefined;
+  const fs::path out = Fresh("undefined");
+  fs::create_directories(out);
+  WriteSummary((out / "summary.json").string(), s);
+  const std::string json = Slurp(out / "summary.json");
+  EXPECT_NE(json.find("\"rows\": 4"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"equilibrium_undefined_rows\": {\n    \"rise_left\": 2\n  }"),
+            std::string::npos) << json;
 }
 
 }  // namespace

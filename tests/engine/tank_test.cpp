@@ -29,8 +29,8 @@ INSTANTIATE_TEST_SUITE_P(Angles, Tank, ::testing::Values("tank_60"));
 // Known to miss the 5 % target, so not run by default (run them with
 // --gtest_also_run_disabled_tests; README's accuracy table has the numbers). Measured
 // 2026-12-13: at 120 degrees the depression is 6.3 % short (the interface is flattened within
-// about one spacing of the wall); at 30 degrees the water sits near the answer for 20 ms, then
-// creeps up one wall as a film (+18 % and climbing at 60 ms).
+// about one spacing of the wall); at 30 degrees the wall rise stalls 8 to 10 % short from 20 to
+// 40 ms, then the water creeps up the walls and reaches the lid on the right at about 49 ms.
 INSTANTIATE_TEST_SUITE_P(DISABLED_Angles, Tank, ::testing::Values("tank_30", "tank_120"));
 
 }  // namespace
