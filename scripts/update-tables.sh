@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates the measured tables in README.md and the key reference in cases/README.md from
-# real runs on this machine (about 30 minutes on 2 cores):
+# real runs on this machine (about 35 minutes on 2 cores):
 #   accuracy and run times   build/app/droplab validate
 #   solver speed             build/bench/droplab_bench
 #   render speed             build/bench/droplab_render_bench
@@ -8,8 +8,25 @@
 #   session speed            droplab run against droplab session of the wetting case
 #   case-file keys           build/app/droplab keys
 # Each table is replaced between its <!-- NAME:begin --> and <!-- NAME:end --> markers.
+#   scripts/update-tables.sh                  every table
+#   scripts/update-tables.sh --only NAME...   just these (keys accuracy speed render_speed
+#                                             recording session_speed)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+tables="keys accuracy speed render_speed recording session_speed"
+only=""
+if [[ ${1:-} == --only ]]; then
+  shift
+  for n in "$@"; do
+    [[ " $tables " == *" $n "* ]] || { echo "update-tables.sh: no table named '$n' (tables: $tables)" >&2; exit 1; }
+  done
+  only=" $* "
+  [[ -n ${1:-} ]] || { echo "update-tables.sh: --only needs table names ($tables)" >&2; exit 1; }
+elif [[ -n ${1:-} ]]; then
+  echo "usage: scripts/update-tables.sh [--only NAME...]   (tables: $tables)" >&2
+  exit 1
+fi
+want() { [[ -z $only || $only == *" $1 "* ]]; }
 scripts/setup.sh
 
 replace() {  # replace FILE NAME < new-content
@@ -22,15 +39,18 @@ replace() {  # replace FILE NAME < new-content
   mv "$file.tmp" "$file"
 }
 
-build/app/droplab keys | replace cases/README.md keys
+if want keys; then build/app/droplab keys | replace cases/README.md keys; fi
 
 machine="$(lscpu | sed -n 's/^Model name: *//p' | head -n1), $(nproc) cores"
+if want accuracy; then
 {
   echo "Measured on $machine, $(date -u +%Y-%m-%d), by \`scripts/update-tables.sh\`."
   echo
   build/app/droplab validate --out out/validate
 } | replace README.md accuracy
+fi
 
+if want speed; then
 {
   echo "Measured on $machine, $(date -u +%Y-%m-%d), by \`scripts/update-tables.sh\`"
   echo "(\`build/bench/droplab_bench\`: the wetting case, all physics on, 2 s of steps per row)."
@@ -42,7 +62,9 @@ machine="$(lscpu | sed -n 's/^Model name: *//p' | head -n1), $(nproc) cores"
       # columns: name,iterations,real_time,cpu_time,time_unit,bytes,items,label,error_occurred,error_message,particle_steps_per_second,particles,threads
       printf "| %d | %d | %.2f | %.3g |\n", $12, $13, $3, $11 }'
 } | replace README.md speed
+fi
 
+if want render_speed; then
 {
   echo "Measured on $machine, $(date -u +%Y-%m-%d), by \`scripts/update-tables.sh\`"
   echo "(\`build/bench/droplab_render_bench\`: a snapshot of each paper case after 20 steps, phase"
@@ -66,7 +88,9 @@ machine="$(lscpu | sed -n 's/^Model name: *//p' | head -n1), $(nproc) cores"
       }
     }'
 } | replace README.md render_speed
+fi
 
+if want recording; then
 {
   echo "Measured on $machine, $(date -u +%Y-%m-%d), by \`scripts/update-tables.sh\`: each paper case"
   echo "run bare (\`droplab run\`) and recorded (\`droplab record\`, 1280x720 MP4, phase colours,"
@@ -86,21 +110,38 @@ machine="$(lscpu | sed -n 's/^Model name: *//p' | head -n1), $(nproc) cores"
       printf "| %s | %.3g | %s | %.1f | %.1f | %.2f |\n", c, e * 1e3, f, b - a, d - b, (d - b) / (b - a) }'
   done
 } | replace README.md recording
-{
-  echo "Measured on $machine, $(date -u +%Y-%m-%d), by \`scripts/update-tables.sh\`: the wetting case"
-  echo "(0.6 ms) run bare, then as a session with the panels drawn into every 1280x720 frame"
-  echo "(\`bench/wetting.session\`), then the teaching demo, which also drags the contact angle and"
-  echo "records an MP4. Sessions run in lock-step: the engine waits while a frame is drawn."
-  echo
-  echo "| run | steps | wall (s) | steps/s | engine stepping (s) |"
-  echo "| --- | --- | --- | --- | --- |"
-  build/app/droplab run cases/wetting.toml --quiet --out out/session_speed/run
-  sed -n 's/.*"steps": \([0-9]*\).*/\1/p; s/.*"wall_time": \([0-9.]*\).*/\1/p' out/session_speed/run/summary.json |
-    paste - - | awk '{ printf "| droplab run | %d | %.1f | %.0f | %.1f |\n", $1, $2, $1 / $2, $2 }'
-  for s in bench/wetting.session cases/sessions/teaching.session; do
-    build/app/droplab session "$s" --out out/session_speed 2>&1 |
-      sed -n 's/^session: [0-9]* frames, \([0-9]*\) steps in \([0-9.]*\) s: \([0-9.]*\) steps\/s; engine stepping \([0-9.]*\) s$/\1 \2 \3 \4/p' |
-      awk -v s="$s" '{ printf "| droplab session %s | %d | %.1f | %.0f | %.1f |\n", s, $1, $2, $3, $4 }'
+fi
+# This machine's speed drifts by 20 % from minute to minute, so the three runs are interleaved
+# and repeated, and each row is the fastest of its repeats.
+session_speed_row() {  # session_speed_row LABEL: the fastest of the "steps wall engine" lines on stdin
+  sort -k2,2g | head -n1 |
+    awk -v l="$1" '{ printf "| %s | %d | %.1f | %.0f | %.1f |\n", l, $1, $2, $1 / $2, $3 }'
+}
+if want session_speed; then
+  repeats=3
+  rm -rf out/session_speed && mkdir -p out/session_speed
+  for k in $(seq "$repeats"); do
+    build/app/droplab run cases/wetting.toml --quiet --out out/session_speed/run
+    sed -n 's/.*"steps": \([0-9]*\).*/\1/p; s/.*"wall_time": \([0-9.]*\).*/\1/p' \
+      out/session_speed/run/summary.json | paste - - | awk '{ print $1, $2, $2 }' >> out/session_speed/run.txt
+    for s in bench/wetting.session cases/sessions/teaching.session; do
+      build/app/droplab session "$s" --out out/session_speed 2>&1 |
+        sed -n 's/^session: [0-9]* frames, \([0-9]*\) steps in \([0-9.]*\) s: [0-9.]* steps\/s; engine stepping \([0-9.]*\) s$/\1 \2 \3/p' \
+        >> "out/session_speed/$(basename "$s").txt"
+    done
   done
-} | replace README.md session_speed
+  {
+    echo "Measured on $machine, $(date -u +%Y-%m-%d), by \`scripts/update-tables.sh\`: the wetting case"
+    echo "(0.6 ms) run bare, then as a session with the panels drawn into every 1280x720 frame"
+    echo "(\`bench/wetting.session\`), then the teaching demo, which also drags the contact angle and"
+    echo "records an MP4; the three interleaved, $repeats times, and the fastest of each shown. Sessions"
+    echo "run in lock-step: the engine waits while a frame is drawn."
+    echo
+    echo "| run | steps | wall (s) | steps/s | engine stepping (s) |"
+    echo "| --- | --- | --- | --- | --- |"
+    session_speed_row "droplab run" < out/session_speed/run.txt
+    session_speed_row "droplab session bench/wetting.session" < out/session_speed/wetting.session.txt
+    session_speed_row "droplab session cases/sessions/teaching.session" < out/session_speed/teaching.session.txt
+  } | replace README.md session_speed
+fi
 echo "tables updated" >&2
