@@ -111,12 +111,12 @@ void WriteSummary(const std::string& path, const RunSummary& s) {
     << ",\n  \"particle_steps_per_second\": " << Json(s.particle_steps_per_second)
     << ",\n  \"threads\": " << s.threads << ",\n  \"final\": " << JsonObject(s.final_values, "  ")
     << ",\n  \"equilibrium_window\": {\"from\": " << Json(s.equilibrium_from)
-    << ", \"to\": " << Json(s.equilibrium_to) << ", \"rows\": " << s.equilibrium_rows
+    << ", \"to\": " << Json(s.equilibrium_to) << ", \"rows\": " << s.equilibrium.rows
     << ", \"meaning\": "
     << JsonString("mean of the series.csv rows with from <= t <= to where the value is defined")
     << "}"
-    << ",\n  \"equilibrium\": " << JsonObject(s.equilibrium, "  ")
-    << ",\n  \"equilibrium_undefined_rows\": " << JsonObject(s.equilibrium_undefined, "  ")
+    << ",\n  \"equilibrium\": " << JsonObject(s.equilibrium.mean, "  ")
+    << ",\n  \"equilibrium_undefined_rows\": " << JsonObject(s.equilibrium.undefined, "  ")
     << ",\n  \"reference\": " << JsonObject(s.reference, "  ") << "\n}\n";
   WriteFileAtomically(path, o.str());
 }

@@ -47,9 +47,8 @@ struct RunSummary {
   int threads = 0;
   double sound_speed = 0, dx = 0;
   double equilibrium_from = 0, equilibrium_to = 0;
-  int equilibrium_rows = 0;
-  Diagnostics final_values, equilibrium, reference;
-  Diagnostics equilibrium_undefined;  // only the diagnostics undefined in some window row
+  Diagnostics final_values, reference;
+  Series::Window equilibrium;
 };
 
 // Writes path atomically (temporary file, then rename). Throws std::runtime_error on failure.

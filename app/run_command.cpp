@@ -134,10 +134,8 @@ int RunCase(const RunOptions& opt, RunSummary* summary_out, Series* series_out) 
   summary.final_values = series.rows.back();
   summary.equilibrium_to = series.t.back();
   summary.equilibrium_from = series.t.back() - p.equilibrium_fraction * (series.t.back() - t_start);
-  const Series::Window window = series.MeanFrom(summary.equilibrium_from);
-  summary.equilibrium = window.mean;
-  summary.equilibrium_rows = window.rows;
-  summary.equilibrium_undefined = window.undefined;
+  summary.equilibrium = series.MeanFrom(summary.equilibrium_from);
+  const Series::Window& window = summary.equilibrium;
   for (size_t k = 0; k < window.undefined.names.size(); ++k)
     std::fprintf(stderr, "droplab: warning: %s is undefined in %.0f of the %d rows from t = %g s; "
                  "its equilibrium is the mean of the others\n",

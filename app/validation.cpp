@@ -100,16 +100,16 @@ int ValidateCommand(int argc, char** argv) {
     }
     char row[256];
     for (const std::string& q : run->compared) {
-      const double m = s.equilibrium.Get(q), ref = s.reference.Get(q);
+      const double m = s.equilibrium.mean.Get(q), ref = s.reference.Get(q);
       const bool angle = q.rfind("angle", 0) == 0;
       const double scale = angle ? 1.0 : 1e3;  // lengths in mm
       const char* unit = angle ? "deg" : "mm";
       // A level that left the field of view (water at the lid) must not pass unseen.
-      const double undefined = s.equilibrium_undefined.Get(q);
+      const double undefined = s.equilibrium.undefined.Get(q);
       char note[64] = "";
       if (undefined > 0)
         std::snprintf(note, sizeof note, " (undefined in %.0f of %d rows)", undefined,
-                      s.equilibrium_rows);
+                      s.equilibrium.rows);
       std::snprintf(row, sizeof row, "| %s | %s (%s) | %.4g%s | %.4g | %+.1f %% |\n",
                     run->name.c_str(), q.c_str(), unit, m * scale, note, ref * scale,
                     100 * (m - ref) / std::abs(ref));

@@ -99,9 +99,7 @@ TEST(Run, EquilibriumLeavesOutAndCountsUndefinedRows) {
   EXPECT_EQ(w.undefined.values[0], 2.0);
 
   RunSummary s;
-  s.equilibrium = w.mean;
-  s.equilibrium_rows = w.rows;
-  s.equilibrium_undefined = w.undefined;
+  s.equilibrium = w;
   const fs::path out = Fresh("undefined");
   fs::create_directories(out);
   WriteSummary((out / "summary.json").string(), s);

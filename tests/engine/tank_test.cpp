@@ -18,7 +18,7 @@ TEST_P(Tank, WallRiseMatchesTheArc) {
   RunSummary s;
   ASSERT_EQ(RunValidation(run, test::CasesDir(), test::TempOut(run.name), 0, s), 0) << s.message;
   for (const char* side : {"rise_left", "rise_right"}) {
-    const double measured = s.equilibrium.Get(side), expected = s.reference.Get(side);
+    const double measured = s.equilibrium.mean.Get(side), expected = s.reference.Get(side);
     RecordProperty(side, std::to_string(measured));
     RecordProperty("reference", std::to_string(expected));
     EXPECT_NEAR(measured, expected, 0.05 * std::abs(expected)) << side << ", " << run.name;

@@ -15,7 +15,7 @@ TEST_P(Wetting, ContactLengthMatchesTheCap) {
   const ValidationRun& run = FindValidationRun(GetParam());
   RunSummary s;
   ASSERT_EQ(RunValidation(run, test::CasesDir(), test::TempOut(run.name), 0, s), 0) << s.message;
-  const double measured = s.equilibrium.Get("contact_length");
+  const double measured = s.equilibrium.mean.Get("contact_length");
   const double expected = s.reference.Get("contact_length");
   RecordProperty("contact_length", std::to_string(measured));
   RecordProperty("reference", std::to_string(expected));
