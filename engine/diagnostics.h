@@ -1,6 +1,6 @@
 #pragma once
 // Measurements of the interface (METHOD.md section 7), taken on the 0.5 level of the smoothed
-// colour cbar, Shepard-interpolated from the fluid particles.
+// colour cbar, interpolated from the fluid particles by a linear least-squares fit.
 // Meniscus (tank): rise_left, rise_right, level_centre, relative to Params::meniscus_level. The
 //   level is found along the first and second fluid layers at each wall and extrapolated
 //   linearly to the wall plane, where the analytic answer is stated (on the first layer alone
@@ -27,7 +27,8 @@ struct Diagnostics {
 std::vector<std::string> DiagnosticNames(const Params& params);
 Diagnostics Measure(const Solver& solver);
 
-// Shepard interpolation of cbar at p from the fluid particles; NaN where no fluid is near.
+// cbar at p from a kernel-weighted linear fit to the fluid particles around it (exact for a linear
+// field, so unbiased next to a wall); NaN where no fluid is near.
 double SampleColour(const Solver& solver, const Vec2& p);
 
 // Points where the 0.5 level of cbar crosses the edges of a grid of spacing `step` over the box.
