@@ -8,6 +8,15 @@
 #include "run_command.h"
 
 namespace droplab {
+namespace {
+
+const ValidationRun& FindIn(const std::vector<ValidationRun>& runs, const std::string& name) {
+  for (const ValidationRun& r : runs)
+    if (r.name == name) return r;
+  throw std::invalid_argument("no validation run named " + name);
+}
+
+}  // namespace
 
 const std::vector<ValidationRun>& ValidationRuns() {
   static const std::vector<ValidationRun> runs = [] {
@@ -40,15 +49,24 @@ const std::vector<ValidationRun>& ValidationRuns() {
                    "all walls at " + s + " deg, drag 1e4/s against the 0.23 ms ringing, 0.6 ms, "
                    "last quarter averaged"});
     }
+    // The paper's own wall rules (METHOD.md section 3 as written: the wall copies the colour in
+    // front of it, every contact-line particle within 2h is turned), to show what the defaults
+    // change. Not run by the tests.
+    for (const char* name : {"tank_30", "wetting_60", "wetting_90", "wetting_120"}) {
+      ValidationRun paper = FindIn(r, name);
+      paper.name += "_paper_rules";
+      paper.overrides.insert(paper.overrides.end(),
+                             {"surface.wall_colour=normal", "surface.turned_depth=3"});
+      paper.why += "; the paper's wall colour and turned depth";
+      r.push_back(paper);
+    }
     return r;
   }();
   return runs;
 }
 
 const ValidationRun& FindValidationRun(const std::string& name) {
-  for (const ValidationRun& r : ValidationRuns())
-    if (r.name == name) return r;
-  throw std::invalid_argument("no validation run named " + name);
+  return FindIn(ValidationRuns(), name);
 }
 
 int RunValidation(const ValidationRun& run, const std::string& cases_dir, const std::string& out_dir,

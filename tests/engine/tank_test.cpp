@@ -25,13 +25,14 @@ TEST_P(Tank, WallRiseMatchesTheArc) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Angles, Tank, ::testing::Values("tank_60"));
-// Known to miss the 5 % target, so not run by default (run them with
+INSTANTIATE_TEST_SUITE_P(Angles, Tank, ::testing::Values("tank_60", "tank_120"));
+// Known to miss the 5 % target, so not run by default (run it with
 // --gtest_also_run_disabled_tests; README's accuracy table has the numbers). Measured
-// 2026-12-13: at 120 degrees the depression is 6.3 % short (the interface is flattened within
-// about one spacing of the wall); at 30 degrees the wall rise stalls 8 to 10 % short from 20 to
-// 40 ms, then the water creeps up the walls and reaches the lid on the right at about 49 ms.
-INSTANTIATE_TEST_SUITE_P(DISABLED_Angles, Tank, ::testing::Values("tank_30", "tank_120"));
+// 2026-12-16: the wall rise stalls about 7 % short from 25 to 40 ms, then the water creeps up the
+// walls and reaches the lid on the right at about 49 ms. In a taller tank (3 mm) it does not
+// creep and stays 8 to 10 % short; at twice the resolution it stays 7 % short, with the arc away
+// from the walls at 32 degrees and the first fluid layer below that arc.
+INSTANTIATE_TEST_SUITE_P(DISABLED_Angles, Tank, ::testing::Values("tank_30"));
 
 }  // namespace
 }  // namespace droplab
