@@ -20,11 +20,11 @@ constexpr double kPi = std::numbers::pi;
 
 // A colour profile across the interface with the width of a real one (about 2h either side);
 // 1 on the main side (distance > 0), 0.5 exactly on the interface.
-double Profile(double distance, double h) { return 0.5 * (1.0 + std::tanh(distance / h)); }
+double ColourAcross(double distance, double h) { return 0.5 * (1.0 + std::tanh(distance / h)); }
 
 Solver WithColour(const Params& p, const auto& signed_distance) {
   State s = BuildInitialState(p);
-  for (int i = 0; i < s.n_fluid; ++i) s.cbar[i] = Profile(signed_distance(s.pos[i]), p.h());
+  for (int i = 0; i < s.n_fluid; ++i) s.cbar[i] = ColourAcross(signed_distance(s.pos[i]), p.h());
   return Solver(p, std::move(s), /*resume=*/true);
 }
 

@@ -30,7 +30,7 @@ INSTANTIATE_TEST_SUITE_P(Angles, Tank, ::testing::Values("tank_60", "tank_120"))
 // --gtest_also_run_disabled_tests; README's accuracy table has the numbers). Measured
 // 2026-12-16: the wall rise stalls about 7 % short from 25 to 40 ms, then the water creeps up the
 // walls and reaches the lid on the right at about 49 ms. In a taller tank (3 mm) it does not
-// creep and stays 8 to 10 % short; at twice the resolution it stays 7 % short, with the arc away
+// creep and stays 8 to 11 % short; at twice the resolution it stays 7 % short, with the arc away
 // from the walls at 32 degrees and the first fluid layer below that arc.
 INSTANTIATE_TEST_SUITE_P(DISABLED_Angles, Tank, ::testing::Values("tank_30"));
 
