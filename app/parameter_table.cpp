@@ -50,6 +50,7 @@ const std::vector<KeySpec>& CaseKeys() {
         {"time.end", K::kNumber, "s", "required", "simulated time at which the run stops, > 0"},
         {"time.output_interval", K::kNumber, "s", "required", "interval of the rows of series.csv, > 0"},
         {"eos.sound_speed", K::kNumber, "m/s", "10 v_max", "artificial sound speed c0; left out, v_max is the larger of the capillary speed sqrt(sigma / (rho_min L)) (L: smallest circle or ellipse radius, else the box width) and the events' peak speeds"},
+        {"eos.background_pressure", K::kNumber, "Pa", "0", "constant added to the Tait pressure, >= 0; keeps the pressures positive where the case's own are smaller than the acoustic noise (the tank), so that the particles stay ordered; it also resists contact-line motion, so keep it small"},
         {"gravity.x", K::kNumber, "m/s^2", "0", "body acceleration, x"},
         {"gravity.y", K::kNumber, "m/s^2", "0", "body acceleration, y"},
         {"damping.rate", K::kNumber, "1/s", "0", "velocity drag -rate v that speeds up the approach to equilibrium; 0 is off"},

@@ -4,14 +4,14 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
+
+#include "colour_fit.h"
 
 namespace droplab {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-// det of the linear fit's moment matrix over the weight sum cubed: 0.10 for a full lattice
-// neighbourhood, 0.046 for the half of one in front of a wall.
-constexpr double kMinFitDet = 1e-4;
 
 // First height at which cbar crosses 0.5 going up the vertical line at x, interpolated.
 double LevelAt(const Solver& s, double x) {
@@ -79,27 +79,12 @@ double Diagnostics::Get(const std::string& name) const {
 }
 
 double SampleColour(const Solver& solver, const Vec2& p) {
-  const State& s = solver.state();
-  const CubicSpline2D& kernel = solver.kernel();
-  const double h = solver.params().h();
-  // Weighted least squares for c(x) = a + g . (x - p) / h; `a` is the value at p. Near a wall only
-  // one side has fluid, and a plain weighted mean (Shepard) would return the colour of the
-  // neighbours' centroid, about a spacing inside the fluid: on an exact arc it read the tank's
-  // wall rise 6 % low at 30 degrees and 5 % at 60 (tests/engine/diagnostics_test.cpp), and the
-  // 120 degree cap's contact length 3 % long. The linear fit has no such bias.
-  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d b = Eigen::Vector3d::Zero();
-  solver.grid().ForEachNear(s.pos, p, [&](int j, const Vec2& p_minus_x, double r2) {
-    if (s.is_wall(j)) return;
-    const double w = s.volume[j] * kernel.W(std::sqrt(r2));
-    const Eigen::Vector3d row(1.0, -p_minus_x.x() / h, -p_minus_x.y() / h);
-    A.noalias() += w * row * row.transpose();
-    b.noalias() += w * s.cbar[j] * row;
-  });
-  if (!(A(0, 0) > 0)) return kNaN;
-  // Too few neighbours to span two directions (a lone particle): the weighted mean.
-  if (std::abs(A.determinant()) < kMinFitDet * A(0, 0) * A(0, 0) * A(0, 0)) return b[0] / A(0, 0);
-  return A.ldlt().solve(b)[0];
+  // On an exact arc a weighted mean read the tank's wall rise 6 % low at 30 degrees and 5 % at
+  // 60, and the 120 degree cap's contact length 3 % long; the fit has no such bias
+  // (tests/engine/diagnostics_test.cpp).
+  const std::optional<ColourFit> fit =
+      FitColour(solver.state(), solver.grid(), solver.kernel(), solver.params().h(), p);
+  return fit ? fit->value : kNaN;
 }
 
 std::vector<Vec2> InterfacePoints(const Solver& solver, const Vec2& lo, const Vec2& hi,

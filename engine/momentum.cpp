@@ -36,7 +36,7 @@ void EquationOfState(const Params& p, State& s) {
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < s.n_fluid; ++i) {
     const double rho0 = p.phases[s.phase[i]].rest_density;
-    s.pressure[i] = B * (Pow7(s.rho[i] / rho0) - 1.0);
+    s.pressure[i] = B * (Pow7(s.rho[i] / rho0) - 1.0) + p.background_pressure;
     s.volume[i] = s.mass[i] / s.rho[i];
   }
 }

@@ -1,6 +1,11 @@
 #pragma once
 // Equation of state, continuity and momentum for the fluid particles (METHOD.md section 1).
-//   P = B ((rho / rho0)^7 - 1), one B for every phase
+//   P = B ((rho / rho0)^7 - 1) + P_b, one B for every phase
+// P_b (Params::background_pressure, 0 unless the case sets it) leaves the pressure gradient of the
+// continuum alone; in the sum below it becomes a repulsion between disordered particles. The
+// tank needs it: its capillary pressure (17 Pa) is below the acoustic noise (about +-50 Pa), the
+// pressure is negative in places, pairs there attract, and water particles work their way up
+// the walls through the oil until the level reaches the lid.
 //   d rho_i / dt = m_i sum_j v_ij . grad_i W_ij                   (Ott & Schnetter 2003)
 //   dv_i / dt = - sum_j m_j ((P_i + P_j) / (rho_i rho_j) + f_ij^4 R_ij) grad_i W_ij
 //               + sum_j m_j (mu_i + mu_j) / (rho_i rho_j) (x_ij . grad_i W_ij) / (r^2 + eta^2) v_ij

@@ -68,6 +68,10 @@ struct Params {
   double h_over_dx = 1.5;
 
   double sound_speed = 0;  // c0, m/s; the loader derives it when the case leaves it out
+  // Pa, added to the Tait pressure. A constant does not change the pressure gradient of the
+  // continuum, but it keeps the pressures positive, so that where the case's own pressures are
+  // smaller than the acoustic noise the particles are pushed apart, not together (momentum.h).
+  double background_pressure = 0;
   Vec2 gravity = Vec2::Zero();
   double damping_rate = 0;   // 1/s; a drag -rate * v that speeds the approach to equilibrium
   double damping_until = 0;  // s; damping acts while t < damping_until

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+
+#include "colour_fit.h"
 
 namespace droplab {
 
@@ -13,20 +16,19 @@ void AssignWallColour(const Params& p, const CubicSpline2D& kernel, const CellGr
     const int f = grid.NearestFluid(s, x);
     return f >= 0 ? s.colour[f] : -1.0;  // -1: no fluid there
   };
-  // The shifted probes read the smoothed colour of the last step, interpolated at the probe and
-  // cut at 0.5, not the colour of the nearest particle: that places the contact line between
-  // particles, and a stray main-phase particle on the wall is not widened into the wall, where
-  // it would draw more liquid after it and grow into a film (the 30 degree tank climbs past
-  // 1.2 mm that way).
-  const auto smooth_colour_at = [&](const Vec2& x) {
-    double num = 0, den = 0;
-    grid.ForEachNear(s.pos, x, [&](int j, const Vec2&, double r2) {
-      if (s.is_wall(j)) return;
-      const double w = kernel.W(std::sqrt(r2));
-      num += w * s.cbar[j];
-      den += w;
-    });
-    return den > 0 ? (num >= 0.5 * den ? 1.0 : 0.0) : -1.0;
+  // The main-phase fraction of a wall particle's cell, from the interface read off the first
+  // fluid layer: the fitted cbar at x gives the signed distance to its 0.5 level,
+  // (cbar - 0.5) / |grad cbar|, and a cell one spacing wide on that line is that much plus one
+  // half main phase. A colour that follows the interface continuously lets the contact line
+  // slide along the wall; cut at 0.5, it moved in whole spacings and the wall held it between
+  // them. Far from the interface, and where a stray particle lifts cbar a little, the fraction
+  // is 0 or 1, so a lone main-phase particle on the wall is not widened into it.
+  const auto main_fraction_at = [&](const Vec2& x) {
+    const std::optional<ColourFit> fit = FitColour(s, grid, kernel, p.h(), x);
+    if (!fit) return -1.0;
+    const double change_per_spacing = fit->gradient.norm() * p.dx;
+    if (!fit->linear || change_per_spacing < 1e-3) return fit->value >= 0.5 ? 1.0 : 0.0;
+    return std::clamp(0.5 + (fit->value - 0.5) / change_per_spacing, 0.0, 1.0);
   };
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < nw; ++k) {
@@ -34,11 +36,13 @@ void AssignWallColour(const Params& p, const CubicSpline2D& kernel, const CellGr
     const double straight = colour_at(probe);
     double c = straight;
     if (along_angle && s.wall_side[k] >= 0 && s.wall_cos[k] != 0) {
-      const Vec2& x = s.pos[s.n_fluid + k];
-      const double depth = (x - probe).norm() - 0.5 * p.dx;
-      const double shift = depth * std::abs(s.wall_cos[k]) / s.wall_sin[k];
+      // The interface, continued straight at theta, crosses the wall particle's row
+      // |x - probe| cot(theta) along the wall from where it crosses the probe's row.
+      const double shift = (s.pos[s.n_fluid + k] - probe).norm() * std::abs(s.wall_cos[k]) /
+                           s.wall_sin[k];
       const Vec2 t(-s.wall_normal[k].y(), s.wall_normal[k].x());
-      const double a = smooth_colour_at(probe + shift * t), b = smooth_colour_at(probe - shift * t);
+      const double a = main_fraction_at(probe + shift * t);
+      const double b = main_fraction_at(probe - shift * t);
       const double known_a = a >= 0 ? a : straight, known_b = b >= 0 ? b : straight;
       c = s.wall_cos[k] > 0 ? std::max(known_a, known_b) : std::min(known_a, known_b);
     }

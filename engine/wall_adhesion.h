@@ -6,12 +6,20 @@
 //    layer in front of it (its probe), so that at the contact line grad cbar lies along the wall
 //    instead of pointing into it. That continues the interface into the wall at 90 degrees, and
 //    within 2h of the wall the computed normals then lean towards 90 whatever theta is.
-//    kAlongContactAngle (the default) continues the interface into the wall at theta instead: a
-//    particle at depth d below the wall surface is main phase where the main phase's footprint
-//    on the first fluid layer, widened by d cot(theta) to both sides (theta < 90) or narrowed by
-//    it (theta > 90), covers its probe. It reads the smoothed colour of the last step at the
-//    probe shifted by +-d cot(theta) along the wall, cut at 0.5, and takes the larger
-//    (theta < 90) or smaller of the two.
+//    kAlongContactAngle (the default) continues the interface into the wall straight at theta
+//    instead. The interface crosses a wall particle's row D cot(theta) along the wall from where
+//    it crosses the probe's row, D the distance from the particle to its probe; so the particle
+//    reads the interface at its probe shifted by +-D cot(theta) along the wall, and takes the
+//    more main (theta < 90) or less main (theta > 90) of the two readings. A reading is the
+//    main-phase fraction of a cell one spacing wide at that place: from a linear fit to the
+//    smoothed colour of the last step (colour_fit.h), 1/2 + (signed distance to the 0.5 level)
+//    / dx, clamped to [0, 1]. tests/engine/wall_colour_test.cpp checks that a straight interface
+//    comes out continued exactly.
+//    Measured at the paper's resolution, against the rule it replaced (the shift counted from
+//    the wall surface, a weighted-mean reading cut at 0.5), both with the tank's background
+//    pressure: the 30 degree tank's wall rise from 8 to 10 % short to +0.4 %, the 60 and 120
+//    degree tanks from -0.1 / -1.4 % to -2 / -3 %, the 120 degree drop's contact length from
+//    +3.1 % to +5.2 % (README, Accuracy).
 // 2. Contact-line particles are fluid particles with a reliable normal and a wall particle within
 //    the kernel support; the wall particles that take part in their curvature are exactly those
 //    with a reliable normal within the support of a contact-line particle. Both get

@@ -1,6 +1,7 @@
 // The meniscus in the tank (METHOD.md section 6) at the paper's resolution, as set up in
 // app/validation.cpp: neutral (90 degree) lid and floor, so that at 30 degrees the water cannot
-// reach the lid and wet it, and a drag of 150 / s against the 30 to 40 ms slosh.
+// reach the lid and wet it, and a drag of 150 / s against the 30 to 40 ms slosh. The case file's
+// background pressure keeps the water from creeping up the walls through the oil.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -25,14 +26,7 @@ TEST_P(Tank, WallRiseMatchesTheArc) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Angles, Tank, ::testing::Values("tank_60", "tank_120"));
-// Known to miss the 5 % target, so not run by default (run it with
-// --gtest_also_run_disabled_tests; README's accuracy table has the numbers). Measured
-// 2026-12-16: the wall rise stalls about 7 % short from 25 to 40 ms, then the water creeps up the
-// walls and reaches the lid on the right at about 49 ms. In a taller tank (3 mm) it does not
-// creep and stays 8 to 11 % short; at twice the resolution it stays 7 % short, with the arc away
-// from the walls at 32 degrees and the first fluid layer below that arc.
-INSTANTIATE_TEST_SUITE_P(DISABLED_Angles, Tank, ::testing::Values("tank_30"));
+INSTANTIATE_TEST_SUITE_P(Angles, Tank, ::testing::Values("tank_30", "tank_60", "tank_120"));
 
 }  // namespace
 }  // namespace droplab

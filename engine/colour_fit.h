@@ -1,0 +1,28 @@
+#pragma once
+// cbar near a point from a kernel-weighted linear least-squares fit to the fluid particles
+// around it, c(x) = value + gradient . (x - p). The fit is exact for a linear field, so next to a
+// wall, where only one side has fluid, it does not drift inward the way a weighted mean does
+// (that returns the colour at the neighbours' centroid, about a spacing inside the fluid). The
+// diagnostics measure the interface with it and the wall colour rule reads the interface with
+// it.
+#include <optional>
+
+#include "kernel.h"
+#include "neighbours.h"
+#include "state.h"
+
+namespace droplab {
+
+struct ColourFit {
+  double value = 0;
+  Vec2 gradient = Vec2::Zero();  // 1/m
+  // False where the neighbours span no area (a lone particle, a single row): `value` is then
+  // their weighted mean and `gradient` zero.
+  bool linear = false;
+};
+
+// Empty where no fluid particle is within the kernel support of p.
+std::optional<ColourFit> FitColour(const State& state, const CellGrid& grid,
+                                   const CubicSpline2D& kernel, double h, const Vec2& p);
+
+}  // namespace droplab
