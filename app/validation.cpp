@@ -49,6 +49,13 @@ const std::vector<ValidationRun>& ValidationRuns() {
                    "all walls at " + s + " deg, drag 1e4/s against the 0.23 ms ringing, 0.6 ms, "
                    "last quarter averaged"});
     }
+    // The drop that misses at the paper's resolution (12 spacings in radius), at twice it: about
+    // five minutes. Not run by the tests.
+    ValidationRun fine_drop = FindIn(r, "wetting_120");
+    fine_drop.name += "_fine";
+    fine_drop.overrides.push_back("particles.dx=2.5e-6");
+    fine_drop.why += "; twice the paper's resolution";
+    r.push_back(fine_drop);
     // The paper's own wall rules (METHOD.md section 3 as written: the wall copies the colour in
     // front of it, every contact-line particle within 2h is turned), to show what the defaults
     // change. Not run by the tests.
