@@ -50,7 +50,7 @@ const std::vector<ValidationRun>& ValidationRuns() {
                    "last quarter averaged"});
     }
     // The drop that misses at the paper's resolution (12 spacings in radius), at twice it: about
-    // five minutes. Not run by the tests.
+    // three minutes. Not run by the tests.
     ValidationRun fine_drop = FindIn(r, "wetting_120");
     fine_drop.name += "_fine";
     fine_drop.overrides.push_back("particles.dx=2.5e-6");
