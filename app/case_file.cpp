@@ -341,7 +341,8 @@ Params ReadParams(const std::string& file, const toml::table& root) {
 
   p.background_pressure = eos.Number("background_pressure", 0.0);
   if (!(p.background_pressure >= 0))
-    Fail(file, eos.Node("background_pressure"), "eos.background_pressure", "expected a pressure >= 0 (Pa)");
+    Fail(file, eos.Node("background_pressure"), "eos.background_pressure",
+         "expected a pressure >= 0 (Pa)");
 
   const TableReader gravity = section("gravity");
   p.gravity = Vec2(gravity.Number("x", 0.0), gravity.Number("y", 0.0));

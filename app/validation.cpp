@@ -21,6 +21,12 @@ const ValidationRun& FindIn(const std::vector<ValidationRun>& runs, const std::s
 const std::vector<ValidationRun>& ValidationRuns() {
   static const std::vector<ValidationRun> runs = [] {
     std::vector<ValidationRun> r;
+    const auto at_twice_resolution = [](ValidationRun run, const std::string& dx) {
+      run.name += "_fine";
+      run.overrides.push_back("particles.dx=" + dx);
+      run.why += "; twice the paper's resolution";
+      return run;
+    };
     for (int a : {30, 60, 120}) {
       const std::string s = std::to_string(a);
       r.push_back({"tank_" + s, "tank",
@@ -33,13 +39,7 @@ const std::vector<ValidationRun>& ValidationRuns() {
     }
     // The same at twice the paper's resolution (dx = 31.25 um, four times the particles, about
     // four minutes each): how the near-wall error shrinks with dx. Not run by the tests.
-    for (size_t k = 0; k < 3; ++k) {
-      ValidationRun fine = r[k];
-      fine.name += "_fine";
-      fine.overrides.push_back("particles.dx=31.25e-6");
-      fine.why += "; twice the paper's resolution";
-      r.push_back(fine);
-    }
+    for (size_t k = 0; k < 3; ++k) r.push_back(at_twice_resolution(r[k], "31.25e-6"));
     for (int a : {60, 90, 120}) {
       const std::string s = std::to_string(a);
       r.push_back({"wetting_" + s, "wetting",
@@ -51,11 +51,7 @@ const std::vector<ValidationRun>& ValidationRuns() {
     }
     // The drop that misses at the paper's resolution (12 spacings in radius), at twice it: about
     // three minutes. Not run by the tests.
-    ValidationRun fine_drop = FindIn(r, "wetting_120");
-    fine_drop.name += "_fine";
-    fine_drop.overrides.push_back("particles.dx=2.5e-6");
-    fine_drop.why += "; twice the paper's resolution";
-    r.push_back(fine_drop);
+    r.push_back(at_twice_resolution(FindIn(r, "wetting_120"), "2.5e-6"));
     // The paper's own wall rules (METHOD.md section 3 as written: the wall copies the colour in
     // front of it, every contact-line particle within 2h is turned), to show what the defaults
     // change. Not run by the tests.

@@ -34,8 +34,10 @@ void AssignWallColour(const Params& p, const CubicSpline2D& kernel, const CellGr
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < nw; ++k) {
     const Vec2& probe = s.wall_probe[k];
-    const double straight = colour_at(probe);
-    double c = straight;
+    // The colour straight in front, looked up only where it is used: most wall particles under
+    // the default rule read the shifted probes instead.
+    const auto straight = [&] { return colour_at(probe); };
+    double c;
     if (along_angle && s.wall_side[k] >= 0 && s.wall_cos[k] != 0) {
       // The interface, continued straight at theta, crosses the wall particle's row
       // |x - probe| cot(theta) along the wall from where it crosses the probe's row.
@@ -44,8 +46,10 @@ void AssignWallColour(const Params& p, const CubicSpline2D& kernel, const CellGr
       const Vec2 t(-s.wall_normal[k].y(), s.wall_normal[k].x());
       const double a = main_fraction_at(probe + shift * t);
       const double b = main_fraction_at(probe - shift * t);
-      const double known_a = a >= 0 ? a : straight, known_b = b >= 0 ? b : straight;
+      const double known_a = a >= 0 ? a : straight(), known_b = b >= 0 ? b : straight();
       c = s.wall_cos[k] > 0 ? std::max(known_a, known_b) : std::min(known_a, known_b);
+    } else {
+      c = straight();
     }
     s.colour[s.n_fluid + k] = c >= 0 ? c : 0.0;
   }

@@ -36,8 +36,8 @@ void CheckContinuedLine(double theta_deg) {
   int checked = 0, partial = 0;
   for (int k = 0; k < walls.n_wall(); ++k) {
     const Vec2& x = walls.pos[walls.n_fluid + k];
-    if (walls.wall_side[k] != kLeft || -x.x() > 2 * p.h() || std::abs(x.y() - contact.y()) > 8 * dx)
-      continue;
+    const bool near_contact = -x.x() <= 2 * p.h() && std::abs(x.y() - contact.y()) <= 8 * dx;
+    if (walls.wall_side[k] != kLeft || !near_contact) continue;
     const double expected = std::clamp(0.5 + distance(x) / dx, 0.0, 1.0);
     EXPECT_NEAR(walls.colour[walls.n_fluid + k], expected, 1e-9)
         << "wall particle at (" << x.x() / dx << ", " << (x.y() - contact.y()) / dx
