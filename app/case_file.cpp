@@ -240,6 +240,7 @@ Params ReadParams(const std::string& file, const toml::table& root) {
   else if (rule != "contact_angle") Fail(file, surface.Node("wall_colour"), "surface.wall_colour", "expected \"normal\" or \"contact_angle\", got \"" + rule + "\"");
   p.turned_depth_dx = surface.Number("turned_depth", 1.0);
   if (!(p.turned_depth_dx >= 0)) Fail(file, surface.Node("turned_depth"), "surface.turned_depth", "expected a number >= 0 (in dx)");
+  p.curvature_from_walls = surface.Bool("curvature_from_walls", false);
   p.main_phase = PhaseIndex(p.phases, file, surface.Node("main_phase"), "surface.main_phase", surface.String("main_phase"));
 
   // Walls.

@@ -27,15 +27,17 @@ const std::vector<ValidationRun>& ValidationRuns() {
       run.why += "; twice the paper's resolution";
       return run;
     };
+    // The drag: at 150 / s the 30 degree meniscus overshoots to +10 % at 30 ms, comes within
+    // four spacings of the lid and is pulled up to it; at 250 / s it comes up from below.
     for (int a : {30, 60, 120}) {
       const std::string s = std::to_string(a);
       r.push_back({"tank_" + s, "tank",
                    {"walls.left.contact_angle=" + s, "walls.right.contact_angle=" + s,
                     "walls.top.contact_angle=90", "walls.bottom.contact_angle=90",
-                    "damping.rate=150", "time.end=60e-3", "time.output_interval=1e-3"},
+                    "damping.rate=250", "time.end=60e-3", "time.output_interval=1e-3"},
                    {"rise_left", "rise_right", "level_centre"},
                    "side walls at " + s + " deg, neutral lid and floor (so the water cannot wet the "
-                   "lid), drag 150/s against the 30-40 ms slosh, 60 ms, last fifth averaged"});
+                   "lid), drag 250/s against the 30-40 ms slosh, 60 ms, last fifth averaged"});
     }
     // The same at twice the paper's resolution (dx = 31.25 um, four times the particles, about
     // four minutes each): how the near-wall error shrinks with dx. Not run by the tests.
@@ -53,14 +55,15 @@ const std::vector<ValidationRun>& ValidationRuns() {
     // three minutes. Not run by the tests.
     r.push_back(at_twice_resolution(FindIn(r, "wetting_120"), "2.5e-6"));
     // The paper's own wall rules (METHOD.md section 3 as written: the wall copies the colour in
-    // front of it, every contact-line particle within 2h is turned), to show what the defaults
-    // change. Not run by the tests.
+    // front of it, every contact-line particle within 2h is turned, the wall particles' normals
+    // take part in the curvature), to show what the defaults change. Not run by the tests.
     for (const char* name : {"tank_30", "wetting_60", "wetting_90", "wetting_120"}) {
       ValidationRun paper = FindIn(r, name);
       paper.name += "_paper_rules";
       paper.overrides.insert(paper.overrides.end(),
-                             {"surface.wall_colour=normal", "surface.turned_depth=3"});
-      paper.why += "; the paper's wall colour and turned depth";
+                             {"surface.wall_colour=normal", "surface.turned_depth=3",
+                              "surface.curvature_from_walls=true"});
+      paper.why += "; the paper's wall colour, turned depth and curvature";
       r.push_back(paper);
     }
     return r;

@@ -63,6 +63,10 @@ struct Params {
   // (wall_adhesion.h); in units of dx. 1 turns the first fluid layer only; METHOD.md turns all
   // within 2h (3 at h = 1.5 dx).
   double turned_depth_dx = 1.0;
+  // Whether the wall particles' turned normals take part in the curvature of the fluid near the
+  // wall, as in METHOD.md section 3 step 4 (surface_tension.h says why the default leaves them
+  // out).
+  bool curvature_from_walls = false;
 
   double dx = 0;  // initial lattice spacing, m
   double h_over_dx = 1.5;

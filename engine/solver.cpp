@@ -103,10 +103,10 @@ void Solver::Evaluate(double dt) {
   timer.Lap(kStageColour);
   ColourNormals(params_, pairs_, s);
   timer.Lap(kStageNormals);
-  ApplyContactAngle(pairs_, params_.turned_depth_dx * params_.dx, params_.dx, s, contact_scratch_,
-                    contact_r2_scratch_);
+  ApplyContactAngle(pairs_, params_.turned_depth_dx * params_.dx, params_.dx,
+                    params_.curvature_from_walls, s, contact_scratch_, contact_r2_scratch_);
   timer.Lap(kStageAdhesion);
-  Curvature(pairs_, s);
+  Curvature(pairs_, params_.curvature_from_walls, s);
   timer.Lap(kStageCurvature);
   SurfaceForce(params_, s);
   const double damping = s.time < params_.damping_until ? params_.damping_rate : 0.0;

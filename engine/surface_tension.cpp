@@ -39,7 +39,7 @@ void ColourNormals(const Params& p, const PairList& pairs, State& s) {
   }
 }
 
-void Curvature(const PairList& pairs, State& s) {
+void Curvature(const PairList& pairs, bool from_walls, State& s) {
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < s.n_fluid; ++i) {
     if (!s.reliable[i]) {
@@ -49,7 +49,7 @@ void Curvature(const PairList& pairs, State& s) {
     Mat2 M = Mat2::Zero(), B = Mat2::Zero();
     for (int k = pairs.begin(i); k < pairs.end(i); ++k) {
       const int j = pairs.j[k];
-      if (!s.reliable[j]) continue;
+      if (!s.reliable[j] || (!from_walls && s.is_wall(j))) continue;
       const double v = s.volume[j];
       M.noalias() -= v * pairs.xij[k] * pairs.grad[k].transpose();
       B.noalias() += v * (s.unit_normal[j] - s.unit_normal[i]) * pairs.grad[k].transpose();

@@ -63,8 +63,8 @@ Vec2 TurnToContactAngle(const Vec2& n, const Vec2& nw, double cos_t, double sin_
   return mag * (cos_t * nw + sin_t * (tangential / t));
 }
 
-void ApplyContactAngle(const PairList& pairs, double turned_depth, double dx, State& s,
-                       std::vector<int>& contact, std::vector<double>& contact_r2) {
+void ApplyContactAngle(const PairList& pairs, double turned_depth, double dx, bool turn_walls,
+                       State& s, std::vector<int>& contact, std::vector<double>& contact_r2) {
   const int nf = s.n_fluid;
   contact.assign(nf, -1);
   contact_r2.assign(nf, 0.0);
@@ -85,7 +85,7 @@ void ApplyContactAngle(const PairList& pairs, double turned_depth, double dx, St
   }
   // Every particle is turned from its own computed normal, so the order of the two loops below
   // does not matter; walls first reads the contact flags before fluid normals change.
-  const int n = s.size();
+  const int n = turn_walls ? s.size() : nf;
 #pragma omp parallel for schedule(static)
   for (int i = nf; i < n; ++i) {
     if (!s.reliable[i]) continue;

@@ -45,10 +45,11 @@ void AssignWallColour(const Params& params, const CubicSpline2D& kernel, const C
 Vec2 TurnToContactAngle(const Vec2& n, const Vec2& wall_normal, double cos_theta,
                         double sin_theta);
 
-// Rewrites normal and unit_normal of the wall particles that contact-line particles reach, and
-// of the contact-line particles closer than `turned_depth` to the wall surface (METHOD.md: 2h,
+// Rewrites normal and unit_normal of the wall particles that contact-line particles reach (if
+// turn_walls: only the curvature reads them, and only when it sums wall particles), and of the
+// contact-line particles closer than `turned_depth` to the wall surface (METHOD.md: 2h,
 // all of them). `contact`, `contact_r2` (size n_fluid) are scratch, kept by the caller.
-void ApplyContactAngle(const PairList& pairs, double turned_depth, double dx, State& state,
-                       std::vector<int>& contact, std::vector<double>& contact_r2);
+void ApplyContactAngle(const PairList& pairs, double turned_depth, double dx, bool turn_walls,
+                       State& state, std::vector<int>& contact, std::vector<double>& contact_r2);
 
 }  // namespace droplab

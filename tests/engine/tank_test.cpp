@@ -1,6 +1,6 @@
 // The meniscus in the tank (METHOD.md section 6) at the paper's resolution, as set up in
 // app/validation.cpp: neutral (90 degree) lid and floor, so that at 30 degrees the water cannot
-// reach the lid and wet it, and a drag of 150 / s against the 30 to 40 ms slosh. The case file's
+// reach the lid and wet it, and a drag of 250 / s against the 30 to 40 ms slosh. The case file's
 // background pressure keeps the water from creeping up the walls through the oil.
 #include <gtest/gtest.h>
 

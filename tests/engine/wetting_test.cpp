@@ -23,15 +23,8 @@ TEST_P(Wetting, ContactLengthMatchesTheCap) {
   EXPECT_NEAR(measured, expected, 0.05 * expected) << run.name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Angles, Wetting, ::testing::Values("wetting_60", "wetting_90"));
-// Known to miss the 5 % target by a little, so not run by default (run it with
-// --gtest_also_run_disabled_tests; README's accuracy table has the numbers). Measured
-// 2026-12-16 at the paper's resolution: +5.2 % (+4.9 % with a drag of 3e3 / s, +5.7 % over
-// 1.2 ms), the fitted angle 118 degrees; the first fluid layer holds one oil particle more at
-// each end than the cap. At twice the resolution it is +1.4 % (wetting_120_fine). The rule
-// before the wall colour was continued exactly gave +3.1 % here but left the 30 degree tank 7 to
-// 9 % short at both resolutions.
-INSTANTIATE_TEST_SUITE_P(DISABLED_Angles, Wetting, ::testing::Values("wetting_120"));
+INSTANTIATE_TEST_SUITE_P(Angles, Wetting,
+                         ::testing::Values("wetting_60", "wetting_90", "wetting_120"));
 
 }  // namespace
 }  // namespace droplab
