@@ -19,10 +19,12 @@
 //    the wall surface, a weighted-mean reading cut at 0.5), both with the tank's background
 //    pressure: the 30 degree tank's wall rise from 8 to 10 % short to +0.4 %, the 60 and 120
 //    degree tanks from -0.1 / -1.4 % to -2 / -3 %, the 120 degree drop's contact length from
-//    +3.1 % to +5.2 % (README, Accuracy).
+//    +3.1 % to +5.2 % (README, Accuracy; both with the wall particles summed into the curvature,
+//    as METHOD.md has it).
 // 2. Contact-line particles are fluid particles with a reliable normal and a wall particle within
-//    the kernel support; the wall particles that take part in their curvature are exactly those
-//    with a reliable normal within the support of a contact-line particle. Both get
+//    the kernel support. Where the curvature sums wall particles (Params::curvature_from_walls,
+//    off by default: surface_tension.h), those that take part in it are exactly the ones with a
+//    reliable normal within the support of a contact-line particle. Both get
 //      nhat = nhat_w cos(theta) + nhat_t sin(theta),  nhat_t = unit(n - (n . nhat_w) nhat_w),
 //    nhat_w pointing into the wall, theta measured through the main phase, and keep |n|.
 //    A fluid particle takes nhat_w and theta from its nearest wall particle.
