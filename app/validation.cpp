@@ -51,8 +51,8 @@ const std::vector<ValidationRun>& ValidationRuns() {
                    "all walls at " + s + " deg, drag 1e4/s against the 0.23 ms ringing, 0.6 ms, "
                    "last quarter averaged"});
     }
-    // The drop that misses at the paper's resolution (12 spacings in radius), at twice it: about
-    // three minutes. Not run by the tests.
+    // The smallest drop for its contact length (12 spacings in radius), at twice the paper's
+    // resolution: about three minutes. Not run by the tests.
     r.push_back(at_twice_resolution(FindIn(r, "wetting_120"), "2.5e-6"));
     // The paper's own wall rules (METHOD.md section 3 as written: the wall copies the colour in
     // front of it, every contact-line particle within 2h is turned, the wall particles' normals

@@ -23,7 +23,7 @@ struct Snapshot {
   std::vector<double> pressure, rho, cbar, curvature;
   std::vector<int> phase;           // -1 for wall particles
   std::vector<std::uint8_t> wall;   // 1 for wall particles
-  std::vector<std::uint8_t> reliable;
+  std::vector<std::uint8_t> reliable;  // wall particles: 0 unless Params::curvature_from_walls
 
   int size() const { return static_cast<int>(pos.size()); }
 };

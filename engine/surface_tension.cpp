@@ -19,7 +19,8 @@ void SmoothColour(const CubicSpline2D& kernel, const PairList& pairs, State& s) 
 }
 
 void ColourNormals(const Params& p, const PairList& pairs, State& s) {
-  const int n = s.size();
+  // Wall particles' normals are read only by a curvature that sums them.
+  const int n = p.curvature_from_walls ? s.size() : s.n_fluid;
   const double threshold = 0.01 / p.h();
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {

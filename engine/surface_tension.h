@@ -18,6 +18,8 @@
 namespace droplab {
 
 void SmoothColour(const CubicSpline2D& kernel, const PairList& pairs, State& state);
+// Fluid particles, and wall particles too where Params::curvature_from_walls (the others keep
+// a zero, unreliable normal).
 void ColourNormals(const Params& params, const PairList& pairs, State& state);
 // Needs the unit normals after the contact-angle correction.
 // The wall particles' turned normals all point the same way: they continue the interface into

@@ -22,9 +22,8 @@ void AssignWallColour(const Params& p, const CubicSpline2D& kernel, const CellGr
   // half main phase. So the wall's colour follows the contact line continuously, not in whole
   // particles (cut at 0.5 instead, with the wall particles summed into the curvature, the 120
   // degree drop spreads to +5.9 % rather than +5.2 %, and the 30 degree tank stops at -0.9 %
-  // rather than +0.4 %). Far from the interface, and where a
-  // stray particle lifts cbar a little, the fraction is 0 or 1, so a lone main-phase particle on
-  // the wall is not widened into it.
+  // rather than +0.4 %). Far from the interface, and where a stray particle lifts cbar a little,
+  // the fraction is 0 or 1, so a lone main-phase particle on the wall is not widened into it.
   const auto main_fraction_at = [&](const Vec2& x) {
     const std::optional<ColourFit> fit = FitColour(s, grid, kernel, p.h(), x);
     if (!fit) return -1.0;
