@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "case_file.h"
+#include "engine/output_times.h"
 #include "engine/snapshot.h"
 #include "engine/solver.h"
 #include "render/frame_renderer.h"
@@ -177,9 +178,10 @@ int RecordCommand(int argc, char** argv) {
     const auto t0 = Clock::now();
     double last = 0;
     long long k = 0;
+    const OutputTimes frames(o.frame_dt, t_end, kStopTolerance * solver->limits().Min());
     queue.Push(TakeSnapshot(*solver));
     while (!g_stop && solver->state().time < t_end) {
-      const double next = std::min((k + 1) * o.frame_dt, t_end);
+      const double next = frames.NextAfter(solver->state().time);
       if (auto err = solver->Step(next)) {
         engine_error = *err;
         break;

@@ -10,6 +10,7 @@
 
 #include "case_file.h"
 #include "engine/diagnostics.h"
+#include "engine/output_times.h"
 #include "engine/reference.h"
 #include "engine/solver.h"
 #include "outputs.h"
@@ -92,7 +93,7 @@ int RunCase(const RunOptions& opt, RunSummary* summary_out, Series* series_out) 
   const double t_start = s.time;
   const long long step_start = s.step;
   record();
-  double next_output = t_start + p.output_interval;
+  const OutputTimes outputs(p.output_interval, p.t_end, kStopTolerance * solver->limits().Min());
   const auto t0 = Clock::now();
   double last_report = 0;
   std::string status = "done", message;
@@ -102,16 +103,13 @@ int RunCase(const RunOptions& opt, RunSummary* summary_out, Series* series_out) 
       message = "stopped by SIGINT at t = " + std::to_string(s.time) + " s";
       break;
     }
-    const double stop = std::min(next_output, p.t_end);
+    const double stop = outputs.NextAfter(s.time);
     if (auto err = solver->Step(stop)) {
       status = "blew_up";
       message = *err;
       break;
     }
-    if (s.time >= stop) {
-      record();
-      while (next_output <= s.time) next_output += p.output_interval;
-    }
+    if (s.time >= stop) record();
     const double wall = Since(t0);
     if (opt.progress && wall - last_report >= 1.0) {
       last_report = wall;

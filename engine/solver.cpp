@@ -118,8 +118,9 @@ std::optional<std::string> Solver::Step(double stop) {
   State& s = state_;
   limits_ = ComputeStepLimits(params_, s);
   double dt = limits_.Min();
+  const double tolerance = kStopTolerance * dt;
   for (size_t e = 0; e < params_.events.size(); ++e)
-    if (!event_done_[e]) stop = std::min(stop, params_.events[e].time);
+    if (!event_done_[e] && params_.events[e].time < stop - tolerance) stop = params_.events[e].time;
   if (s.time + dt > stop) dt = stop - s.time;
   if (!(dt > 0)) return "time step is not positive " + Where(s);
 
@@ -147,14 +148,14 @@ std::optional<std::string> Solver::Step(double stop) {
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < nf; ++i) s.vel[i] += 0.5 * dt * s.accel[i];
   last_dt_ = dt;
-  ApplyDueEvents();
+  ApplyDueEvents(tolerance);
   timer2.Lap(kStageIntegrate);
   return Check();
 }
 
-void Solver::ApplyDueEvents() {
+void Solver::ApplyDueEvents(double tolerance) {
   for (size_t e = 0; e < params_.events.size(); ++e) {
-    if (event_done_[e] || state_.time < params_.events[e].time) continue;
+    if (event_done_[e] || state_.time < params_.events[e].time - tolerance) continue;
     ApplyShearEvent(params_, params_.events[e], state_);
     event_done_[e] = true;
   }

@@ -41,6 +41,9 @@ struct Profile {
 };
 
 inline constexpr double kMaxDensityError = 0.10;
+// Two stop times closer than this fraction of a step are one time: an event due at an output
+// time that rounding put a few ulps from it happens at that output, not a 1e-20 s step apart.
+inline constexpr double kStopTolerance = 1e-3;
 
 class Solver {
  public:
@@ -72,7 +75,7 @@ class Solver {
 
  private:
   void Evaluate(double dt);  // advances density by dt, then all forces
-  void ApplyDueEvents();
+  void ApplyDueEvents(double tolerance);
   std::optional<std::string> Check() const;
 
   Params params_;

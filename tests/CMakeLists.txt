@@ -1,7 +1,7 @@
 include(GoogleTest)
 
 # Tests that build a case in code share these helpers.
-add_library(droplab_test_cases STATIC engine/test_cases.cpp engine/test_paths.cpp)
+add_library(droplab_test_cases STATIC engine/test_cases.cpp engine/test_paths.cpp engine/capture.cpp)
 target_link_libraries(droplab_test_cases PUBLIC droplab_app GTest::gtest)
 target_include_directories(droplab_test_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -15,7 +15,7 @@ endfunction()
 
 droplab_test(engine_unit_tests engine/kernel_test.cpp engine/cspm_test.cpp engine/snapshot_test.cpp
   engine/adhesion_test.cpp engine/neighbours_test.cpp engine/diagnostics_test.cpp
-  engine/wall_colour_test.cpp)
+  engine/wall_colour_test.cpp engine/output_times_test.cpp)
 droplab_test(engine_interface_tests engine/curvature_test.cpp engine/laplace_test.cpp
   engine/still_fluid_test.cpp)
 droplab_test(engine_case_tests engine/tank_test.cpp engine/wetting_test.cpp

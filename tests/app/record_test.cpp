@@ -17,6 +17,7 @@ extern "C" {
 }
 
 #include "app/record_command.h"
+#include "engine/capture.h"
 #include "engine/test_paths.h"
 
 namespace droplab {
@@ -77,11 +78,9 @@ TEST_P(RecordBadInput, IsRefusedBeforeTheSimulationStarts) {
   std::vector<std::string> args = GetParam().args;
   for (std::string& a : args)
     if (a == "OUT") a = (out / "movie.mp4").string();
-  testing::internal::CaptureStderr();
-  const int code = Record(args);
-  const std::string err = testing::internal::GetCapturedStderr();
-  EXPECT_EQ(code, 1);
-  EXPECT_NE(err.find(GetParam().expected), std::string::npos) << err;
+  const test::Captured r = test::Capture([&] { return Record(args); });
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find(GetParam().expected), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out / "movie.mp4"));
 }
 
@@ -114,10 +113,26 @@ TEST(Record, SameRecordingTwiceGivesTheSameBytes) {
   EXPECT_EQ(CountFrames((a / "m.mp4").string()), 5);
 }
 
+// Frame k is at k * frame_dt: 10 * 1e-6 is 9.999999999999999e-06 in binary, which once made an
+// eleventh frame and then a twelfth at time.end, the same picture.
+TEST(Record, FramesAtIntervalsThatAreNotBinaryFractions) {
+  const fs::path d = fs::temp_directory_path() / "droplab_rec_frames";
+  fs::remove_all(d);
+  ASSERT_EQ(Record({"--set", "time.end=1e-5", "--frame-dt", "1e-6", "--size", "160x90", "--png",
+                    d.string()}),
+            0);
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(d)) n += e.path().extension() == ".png";
+  EXPECT_EQ(n, 11);
+  EXPECT_NE(Slurp(d / "frame_000009.png"), Slurp(d / "frame_000010.png"));
+}
+
 TEST(Record, InterruptLeavesAPlayableMovie) {
   const char* bin = DROPLAB_BIN;
   const fs::path movie = fs::temp_directory_path() / "droplab_rec_sigint.mp4";
+  const fs::path frames = fs::temp_directory_path() / "droplab_rec_sigint_png";
   fs::remove(movie);
+  fs::remove_all(frames);
   const std::string cases = test::CasePath("wetting");
   const pid_t pid = fork();
   if (pid == 0) {
@@ -125,17 +140,34 @@ TEST(Record, InterruptLeavesAPlayableMovie) {
     dup2(null, 1);
     dup2(null, 2);
     execl(bin, bin, "record", cases.c_str(), "--set", "time.end=1e-3", "--frame-dt", "1e-6", "--size",
-          "320x180", "--mp4", movie.c_str(), static_cast<char*>(nullptr));
+          "320x180", "--mp4", movie.c_str(), "--png", frames.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
-  // Let it make some frames, then interrupt it as Ctrl-C would.
-  std::this_thread::sleep_for(std::chrono::seconds(4));
-  kill(pid, SIGINT);
+  // Wait until the fifth frame is on disk (each PNG is renamed into place once written, after
+  // the same frame went to the MP4), then interrupt it as Ctrl-C would. The bound is generous:
+  // a record that makes no frames fails here instead of hanging.
+  const fs::path fifth = frames / "frame_000004.png";
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::minutes(5);
   int status = 0;
+  bool exited = false;
+  while (!fs::exists(fifth) && std::chrono::steady_clock::now() < give_up) {
+    if (waitpid(pid, &status, WNOHANG) == pid) {
+      exited = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_FALSE(exited) << "droplab record ended before its fifth frame";
+  if (!fs::exists(fifth)) {
+    kill(pid, SIGKILL);
+    waitpid(pid, &status, 0);
+    FAIL() << "no fifth frame in 5 minutes";
+  }
+  kill(pid, SIGINT);
   waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130);
-  EXPECT_GT(CountFrames(movie.string()), 3);
+  EXPECT_GE(CountFrames(movie.string()), 5);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include "app/outputs.h"
 #include "app/run_command.h"
+#include "engine/capture.h"
 #include "engine/test_paths.h"
 
 namespace droplab {
@@ -52,6 +53,19 @@ TEST(Run, OneAndTwoThreadsWriteTheSameBytes) {
   EXPECT_EQ(Slurp(a / "state.csv"), Slurp(b / "state.csv"));
 }
 
+// Row k is at k * time.output_interval, however the interval rounds in binary.
+TEST(Run, OneRowPerOutputIntervalAtExactlyKTimesIt) {
+  const fs::path out = Fresh("rows");
+  ASSERT_EQ(RunWetting(out.string(), 2, {"time.end=1e-5", "time.output_interval=1e-6"}), 0);
+  std::istringstream in(Slurp(out / "series.csv"));
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<double> t;
+  while (std::getline(in, line)) t.push_back(std::stod(line.substr(0, line.find(','))));
+  ASSERT_EQ(t.size(), 11u);
+  for (size_t k = 0; k < t.size(); ++k) EXPECT_NEAR(t[k], k * 1e-6, 1e-18) << "row " << k;
+}
+
 TEST(Run, RestartContinuesBitForBit) {
   const fs::path whole = Fresh("whole"), first = Fresh("first"), second = Fresh("second");
   ASSERT_EQ(RunWetting(whole.string(), 2, {"time.end=20e-6", "time.output_interval=10e-6"}), 0);
@@ -67,10 +81,11 @@ TEST(Run, RestartContinuesBitForBit) {
 TEST(Run, BlowUpStopsWithTimeAndStepAndLeavesValidFiles) {
   // c0 = 2 m/s is far too soft for the wetting start: the density error passes 10 %.
   const fs::path out = Fresh("blowup");
-  testing::internal::CaptureStderr();
-  const int code = RunWetting(out.string(), 2, {"eos.sound_speed=2", "time.end=0.1e-3", "time.output_interval=1e-6"});
-  const std::string err = testing::internal::GetCapturedStderr();
-  EXPECT_EQ(code, 3);
+  const test::Captured r = test::Capture([&] {
+    return RunWetting(out.string(), 2, {"eos.sound_speed=2", "time.end=0.1e-3", "time.output_interval=1e-6"});
+  });
+  const std::string& err = r.err;
+  EXPECT_EQ(r.code, 3);
   EXPECT_NE(err.find("blew up"), std::string::npos) << err;
   EXPECT_NE(err.find("at t = "), std::string::npos) << err;
   EXPECT_NE(err.find(", step "), std::string::npos) << err;
