@@ -16,14 +16,20 @@ Params Wetting() { return LoadCase(test::CasePath("wetting")).params; }
 
 TEST(EngineThread, PauseStopsTimeAndStepAdvancesExactlyOne) {
   EngineThread engine(Wetting(), /*start_paused=*/false);
-  // Running: wait (without a time limit of our own; ctest has one) for the first steps.
-  while (engine.Status().step < 3) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  // Running: wait for the first steps (a generous bound, so a broken engine fails, not hangs).
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+  while (engine.Status().step < 3) {
+    ASSERT_LT(std::chrono::steady_clock::now(), give_up) << "the engine took no steps";
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
   engine.Send({EngineCommand::kPause});
   engine.WaitIdle();
   const EngineStatus a = engine.Status();
   EXPECT_TRUE(a.paused);
   EXPECT_GT(a.step, 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  // A command makes the paused engine go round its loop once; it must not step on the way.
+  engine.Send({EngineCommand::kPause});
+  engine.WaitIdle();
   const EngineStatus b = engine.Status();
   EXPECT_EQ(b.step, a.step);
   EXPECT_EQ(b.time, a.time);
@@ -47,7 +53,6 @@ TEST(EngineThread, ContactAngleReachesTheSolverBetweenSteps) {
 TEST(EngineThread, RunUntilPausesAtThatTime) {
   EngineThread engine(Wetting(), /*start_paused=*/true);
   engine.Send({EngineCommand::kRunUntil, 5e-6});
-  std::this_thread::sleep_for(std::chrono::milliseconds(50));
   engine.WaitIdle();
   EXPECT_DOUBLE_EQ(engine.Status().time, 5e-6);
 }

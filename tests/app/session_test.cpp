@@ -16,6 +16,7 @@ extern "C" {
 #include <imgui.h>
 
 #include "app/session.h"
+#include "engine/capture.h"
 #include "engine/test_paths.h"
 
 namespace droplab {
@@ -38,9 +39,9 @@ Result RunScript(const std::string& name, std::string script, const fs::path& ou
   std::vector<std::string> args = {"droplab", "session", file.string(), "--size", size, "--out", out.string()};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
-  testing::internal::CaptureStderr();
-  const int code = SessionCommand(static_cast<int>(argv.size()), argv.data());
-  return {code, testing::internal::GetCapturedStderr()};
+  const test::Captured c =
+      test::Capture([&] { return SessionCommand(static_cast<int>(argv.size()), argv.data()); });
+  return {c.code, c.err};
 }
 
 std::vector<unsigned char> Pixels(const fs::path& png) {

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "app/compare_command.h"
+#include "engine/capture.h"
 #include "golden/tolerance.h"
 #include "grid_snapshot.h"
 #include "render/colour_maps.h"
@@ -58,12 +59,9 @@ Outcome Compare(std::vector<std::string> args) {
   args.insert(args.begin(), {"droplab", "compare"});
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
-  testing::internal::CaptureStdout();
-  testing::internal::CaptureStderr();
-  const int code = CompareCommand(static_cast<int>(argv.size()), argv.data());
-  Outcome r{code, testing::internal::GetCapturedStdout(), ""};
-  r.err = testing::internal::GetCapturedStderr();
-  return r;
+  const test::Captured c =
+      test::Capture([&] { return CompareCommand(static_cast<int>(argv.size()), argv.data()); });
+  return {c.code, c.out, c.err};
 }
 
 const std::string kChannel = std::to_string(test::kGoldenMaxChannel);
