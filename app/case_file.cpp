@@ -7,6 +7,7 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "case_estimate.h"
 #include "engine/kernel.h"
 #include "parameter_table.h"
 
@@ -59,7 +60,9 @@ class TableReader {
       Fail(file_, t_, Key(key), "missing; expected a number");
     }
     if (!n->is_number()) Fail(file_, n, Key(key), "expected a number, got " + Show(*n));
-    return *n->value<double>();
+    const double v = *n->value<double>();
+    if (!std::isfinite(v)) Fail(file_, n, Key(key), "expected a finite number, got " + Show(*n));
+    return v;
   }
   double Positive(const char* key, const char* unit) const {
     const double v = Number(key);
@@ -368,6 +371,19 @@ Params ReadParams(const std::string& file, const toml::table& root) {
   return p;
 }
 
+// Refuses, before anything is allocated, a case that would not fit the memory limit.
+void CheckResources(const std::string& file, const toml::node* limit_node, const Case& c) {
+  const CaseEstimate e = EstimateCase(c.params);
+  if (e.bytes <= c.memory_limit_bytes) return;
+  std::ostringstream o;
+  o.precision(3);
+  o << "particles.dx = " << c.params.dx << " m gives up to " << e.fluid_sites << " fluid and "
+    << e.wall << " wall particles, about " << e.bytes / 1e9 << " GB, over the limit of "
+    << c.memory_limit_bytes / 1e9 << " GB" << (limit_node ? "" : " (half this machine's memory)")
+    << "; raise limits.memory_gb if that is meant";
+  throw CaseError(Where(file, limit_node ? limit_node : nullptr) + ": " + o.str());
+}
+
 }  // namespace
 
 Case LoadCase(const std::string& path, const std::vector<std::string>& overrides) {
@@ -388,7 +404,21 @@ Case LoadCase(const std::string& path, const std::vector<std::string>& overrides
   c.path = path;
   c.name = std::filesystem::path(path).stem().string();
   c.params = ReadParams(path, root);
+  const TableReader limits(path, root.get("limits") ? root.get("limits")->as_table() : nullptr, "limits");
+  if (limits.Has("memory_gb")) c.memory_limit_bytes = limits.Positive("memory_gb", "GB") * 1e9;
+  else c.memory_limit_bytes = DefaultMemoryLimit();
+  CheckResources(path, limits.Node("memory_gb"), c);
   return c;
+}
+
+void CheckOutputInterval(const std::string& what, double interval, const StepLimits& first) {
+  if (interval >= first.Min()) return;
+  std::ostringstream o;
+  o.precision(3);
+  o << what << ": " << interval << " s is shorter than the first time step, " << first.Min()
+    << " s (the " << first.Limiting() << " limit): every step would be cut to land on an output; "
+    << "expected at least " << first.Min() << " s";
+  throw CaseError(o.str());
 }
 
 }  // namespace droplab

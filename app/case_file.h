@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/params.h"
+#include "engine/time_step.h"
 
 namespace droplab {
 
@@ -18,11 +19,16 @@ struct Case {
   std::string path;
   std::string name;  // file name without folder and extension
   Params params;
+  double memory_limit_bytes = 0;  // limits.memory_gb: a case estimated above it is refused
 };
 
 // `overrides` are "dotted.key=VALUE" strings from --set; VALUE is read as TOML (a bare word that
 // is not valid TOML is taken as a string), and array elements are addressed by index
 // (`fill.1.radius=7e-5`).
 Case LoadCase(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// Refuses an interval between outputs (what: the key or option that set it) shorter than the
+// first time step: every step would then be cut short to land on an output.
+void CheckOutputInterval(const std::string& what, double interval, const StepLimits& first_step);
 
 }  // namespace droplab

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <string>
 
+#include "check_command.h"
 #include "compare_command.h"
 #include "parameter_table.h"
 #include "record_command.h"
@@ -31,6 +32,9 @@ constexpr const char* kUsage =
     "      compare two PNGs, or two folders of PNGs name by name; exit 0 same, 1 different, 2 unusable\n"
     "  droplab validate [--cases DIR] [--out DIR] [--threads N] [NAME...]\n"
     "      run the validation runs (tank_30 ... wetting_120) and print the accuracy table\n"
+    "  droplab check CASE [--set KEY=VALUE]... [--time] [--threads N]\n"
+    "      validate a case without running it and print what the run would be (particles,\n"
+    "      memory, h, c0, first time step, steps, rows; --time: estimated run time)\n"
     "  droplab keys\n"
     "      print every case-file key as a Markdown table\n";
 
@@ -88,6 +92,7 @@ int main(int argc, char** argv) {
   if (cmd == "session") return droplab::SessionCommand(argc, argv);
   if (cmd == "compare") return droplab::CompareCommand(argc, argv);
   if (cmd == "validate") return droplab::ValidateCommand(argc, argv);
+  if (cmd == "check") return droplab::CheckCommand(argc, argv);
   if (cmd == "keys") {
     std::fputs(droplab::CaseKeysMarkdown().c_str(), stdout);
     return 0;

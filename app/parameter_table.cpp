@@ -63,6 +63,7 @@ const std::vector<KeySpec>& CaseKeys() {
         {"events[].height", K::kNumber, "m", "required", "l, the height of the profile, > 0"},
         {"diagnostics.kind", K::kString, "", "\"none\"", "\"meniscus\" (tank: rise_left, rise_right, level_centre), \"drop\" (drop on the bottom wall: contact_length, angle_left, angle_right, height, centroid_x, centroid_y) or \"none\""},
         {"diagnostics.level", K::kNumber, "m", "required for a meniscus", "initial interface height the meniscus columns are measured from"},
+        {"limits.memory_gb", K::kNumber, "GB", "half the machine's memory", "a case whose particles and neighbour lists are estimated to need more is refused before anything is allocated (droplab check prints the estimate)"},
         {"diagnostics.equilibrium_fraction", K::kNumber, "", "0.2", "last part of the run averaged into summary.json's equilibrium, in (0, 1]"},
     };
     k.insert(k.end(), rest.begin(), rest.end());

@@ -141,6 +141,8 @@ int RecordCommand(int argc, char** argv) {
     view.case_name = c.name;
     view.contact_angle_deg = c.params.ShownContactAngle();
     solver = std::make_unique<Solver>(c.params);
+    CheckOutputInterval(o.frame_dt == c.params.output_interval ? "time.output_interval" : "--frame-dt",
+                        o.frame_dt, solver->limits());
     if (o.zoom) {
       const WorldRect d = DomainWithWalls(TakeSnapshot(*solver));
       const WorldRect& z = *o.zoom;

@@ -48,6 +48,7 @@ int RunCase(const RunOptions& opt, RunSummary* summary_out, Series* series_out) 
     } else {
       solver = std::make_unique<Solver>(c.params);
     }
+    CheckOutputInterval("time.output_interval", c.params.output_interval, solver->limits());
     std::error_code ec;
     std::filesystem::create_directories(out, ec);
     if (ec) throw CaseError(out + ": cannot create the output folder: " + ec.message());

@@ -9,6 +9,11 @@ namespace droplab {
 
 double StepLimits::Min() const { return std::min({force, capillary, viscous, acoustic}); }
 
+const char* StepLimits::Limiting() const {
+  const double m = Min();
+  return m == force ? "force" : m == capillary ? "capillary" : m == viscous ? "viscous" : "acoustic";
+}
+
 StepLimits ComputeStepLimits(const Params& p, const State& s) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const double h = p.h();

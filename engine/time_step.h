@@ -12,6 +12,7 @@ namespace droplab {
 struct StepLimits {
   double force, capillary, viscous, acoustic;
   double Min() const;
+  const char* Limiting() const;  // "force", "capillary", "viscous" or "acoustic"
 };
 
 StepLimits ComputeStepLimits(const Params& params, const State& state);

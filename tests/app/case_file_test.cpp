@@ -9,6 +9,7 @@
 
 #include "app/case_file.h"
 #include "app/run_command.h"
+#include "engine/capture.h"
 #include "engine/test_paths.h"
 
 namespace droplab {
@@ -98,6 +99,11 @@ INSTANTIATE_TEST_SUITE_P(
                 {"eos.background_pressure", ">= 0", ":LINE:"}},
         BadCase{"walls_too_thin", "layers = 5", "layers = 2", {"walls.left.layers", "thinner than the kernel support"}},
         BadCase{"not_toml", "\\[surface\\]", "[surface", {"not valid TOML"}},
+        BadCase{"sigma_infinite", "sigma = 0.050475", "sigma = inf", {"surface.sigma", "finite", ":LINE:"}},
+        BadCase{"gravity_nan", "\\[surface\\]", "[gravity]\ny = nan\n[surface]",
+                {"gravity.y", "finite", "nan"}},
+        BadCase{"memory_over_limit", "\\[surface\\]", "[limits]\nmemory_gb = 1e-6\n[surface]",
+                {"limits.memory_gb", "wall particles", "GB, over the limit"}},
         BadCase{"unknown_phase", "main_phase = \"oil\"", "main_phase = \"mercury\"",
                 {"surface.main_phase", "mercury", "water, oil"}}),
     [](const auto& info) { return std::string(info.param.name); });
@@ -112,6 +118,38 @@ TEST(CaseFile, SetOverridesAKeyAndIsNamedInErrors) {
   } catch (const CaseError& e) {
     EXPECT_NE(std::string(e.what()).find("--set surface.contact_angle=200"), std::string::npos) << e.what();
   }
+}
+
+// A mistyped spacing is refused at once, with the counts, the estimate and the key to change,
+// before anything is allocated (it once grew to 2 GB in 12 s with no message).
+TEST(CaseFile, ASpacingThatWouldFillTheMachineIsRefusedBeforeAllocating) {
+  try {
+    LoadCase(test::CasePath("wetting"), {"particles.dx=1e-8"});
+    FAIL() << "accepted";
+  } catch (const CaseError& e) {
+    const std::string m = e.what();
+    for (const char* piece : {"particles.dx = 1e-08 m", "1.28e+09 fluid", "GB", "limits.memory_gb"})
+      EXPECT_NE(m.find(piece), std::string::npos) << "'" << piece << "' not in: " << m;
+  }
+  // The limit can be raised on purpose.
+  EXPECT_NO_THROW(LoadCase(test::CasePath("wetting"), {"limits.memory_gb=1"}));
+}
+
+// An output interval shorter than the first step would cut every step to a row (a 1e-30 s
+// interval once ran at 6 steps/s writing a row each step).
+TEST(CaseFile, AnOutputIntervalBelowTheFirstStepIsRefused) {
+  const fs::path dir = fs::temp_directory_path() / "droplab_tiny_interval";
+  fs::remove_all(dir);
+  RunOptions opt;
+  opt.case_path = test::CasePath("wetting");
+  opt.overrides = {"time.output_interval=1e-30"};
+  opt.out_dir = dir.string();
+  opt.progress = false;
+  const test::Captured r = test::Capture([&] { return RunCase(opt); });
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("time.output_interval: 1e-30 s is shorter than the first time step"),
+            std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir));
 }
 
 TEST(CaseFile, PaperCasesMatchTheirParticleCounts) {

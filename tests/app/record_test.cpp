@@ -92,6 +92,8 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"size_zero", {"--size", "0x720", "--mp4", "OUT"}, "1 to 8192"},
         Bad{"size_huge", {"--size", "9000x720", "--mp4", "OUT"}, "1 to 8192"},
         Bad{"zoom_outside", {"--zoom", "0,0,1,1", "--mp4", "OUT"}, "--zoom: the rectangle must lie inside"},
+        Bad{"frame_dt_below_the_step", {"--frame-dt", "1e-12", "--mp4", "OUT"},
+            "--frame-dt: 1e-12 s is shorter than the first time step"},
         Bad{"unwritable", {"--mp4", "/proc/droplab/movie.mp4"}, "--mp4: cannot write to the folder"}),
     [](const auto& info) { return std::string(info.param.name); });
 
