@@ -32,6 +32,11 @@ add_subdirectory(render)
 add_subdirectory(video)
 add_subdirectory(app)
 
+option(DROPLAB_FUZZ "Build the libFuzzer targets (clang only; scripts/fuzz.sh)" OFF)
+if(DROPLAB_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
 option(DROPLAB_TESTS "Build tests" ON)
 if(DROPLAB_TESTS)
   enable_testing()

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
@@ -387,12 +389,20 @@ void CheckResources(const std::string& file, const toml::node* limit_node, const
 }  // namespace
 
 Case LoadCase(const std::string& path, const std::vector<std::string>& overrides) {
+  if (!std::filesystem::exists(path)) throw CaseError(path + ": no such case file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in || std::filesystem::is_directory(path)) throw CaseError(path + ": cannot read the case file");
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  return LoadCaseText(text, path, overrides);
+}
+
+Case LoadCaseText(const std::string& text, const std::string& path,
+                  const std::vector<std::string>& overrides) {
   toml::table root;
   try {
-    root = toml::parse_file(path);
+    root = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     std::ostringstream o;
-    if (!std::filesystem::exists(path)) throw CaseError(path + ": no such case file");
     o << path << ":" << e.source().begin.line << ":" << e.source().begin.column
       << ": not valid TOML: " << e.description();
     throw CaseError(o.str());

@@ -26,6 +26,9 @@ struct Case {
 // is not valid TOML is taken as a string), and array elements are addressed by index
 // (`fill.1.radius=7e-5`).
 Case LoadCase(const std::string& path, const std::vector<std::string>& overrides = {});
+// The same from the text of a case file; `path` names it in messages and in Case.
+Case LoadCaseText(const std::string& text, const std::string& path,
+                  const std::vector<std::string>& overrides = {});
 
 // Refuses an interval between outputs (what: the key or option that set it) shorter than the
 // first time step: every step would then be cut short to land on an output.

@@ -20,6 +20,7 @@
 #include "panels.h"
 #include "render/font.h"
 #include "render/frame_renderer.h"
+#include "session_script.h"
 #include "video/mp4_writer.h"
 #include "video/png_writer.h"
 
@@ -27,37 +28,6 @@ namespace droplab {
 namespace {
 
 constexpr int kEnterKey = 13;
-
-struct ScriptError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-struct Line {
-  int number;
-  std::vector<std::string> words;  // quoted strings arrive without their quotes
-};
-
-std::vector<std::string> Split(const std::string& text, int number, const std::string& file) {
-  std::vector<std::string> words;
-  for (size_t i = 0; i < text.size();) {
-    if (std::isspace(static_cast<unsigned char>(text[i]))) {
-      ++i;
-    } else if (text[i] == '#') {
-      break;
-    } else if (text[i] == '"') {
-      const size_t end = text.find('"', i + 1);
-      if (end == std::string::npos) throw ScriptError(file + ":" + std::to_string(number) + ": unclosed quote");
-      words.push_back(text.substr(i + 1, end - i - 1));
-      i = end + 1;
-    } else {
-      size_t end = i;
-      while (end < text.size() && !std::isspace(static_cast<unsigned char>(text[end]))) ++end;
-      words.push_back(text.substr(i, end - i));
-      i = end;
-    }
-  }
-  return words;
-}
 
 struct Input {  // one frame of synthetic input
   ImVec2 pos{-1, -1};
@@ -86,7 +56,7 @@ class Session {
     if (ImGui::GetCurrentContext()) ImGui::DestroyContext();
   }
 
-  void Run(const std::vector<Line>& lines) {
+  void Run(const std::vector<ScriptLine>& lines) {
     std::string error;
     renderer_ = FrameRenderer::Create(view_.width, view_.height, &error);
     if (!renderer_) throw ScriptError("renderer: " + error);
@@ -101,7 +71,7 @@ class Session {
     unsigned char* pixels = nullptr;
     int w = 0, h = 0;
     io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);  // built before the first frame
-    for (const Line& l : lines) {
+    for (const ScriptLine& l : lines) {
       line_ = l.number;
       if (Execute(l.words)) break;
     }
@@ -182,70 +152,49 @@ class Session {
     Frame({});
   }
 
-  // Returns true on quit.
+  // Returns true on quit. The line's form was checked by ParseScript (session_script.h).
   bool Execute(const std::vector<std::string>& w) {
-    if (w.empty()) return false;
     const std::string& cmd = w[0];
-    const auto need = [&](size_t n, const char* usage) {
-      if (w.size() != n) Fail(std::string("expected: ") + usage);
-    };
-    if (cmd != "load" && !engine_) Fail("no case loaded yet: start the script with load CASE");
     if (cmd == "load") {
-      if (w.size() < 2) Fail("expected: load CASE [KEY=VALUE]...");
       // The command line's --set overrides come after the script's, so they win.
       std::vector<std::string> overrides(w.begin() + 2, w.end());
       overrides.insert(overrides.end(), command_line_overrides_.begin(), command_line_overrides_.end());
       Load(w[1], overrides);
     } else if (cmd == "click") {
-      need(2, "click \"LABEL\"");
       Click(w[1]);
       Frame({});
     } else if (cmd == "set") {
-      need(3, "set \"LABEL\" VALUE");
       TypeInto(w[1], w[2]);
     } else if (cmd == "drag") {
-      need(3, "drag \"LABEL\" VALUE");
-      double v = 0;
-      if (!(std::istringstream(w[2]) >> v)) Fail("expected a number to drag to, got " + w[2]);
-      Drag(w[1], v);
+      Drag(w[1], std::strtod(w[2].c_str(), nullptr));
     } else if (cmd == "select") {
-      need(3, "select \"LABEL\" \"ITEM\"");
       Click(w[1]);
       Frame({});
       Click(w[2]);
       Frame({});
     } else if (cmd == "wait") {
-      need(2, "wait t=SECONDS | wait frames=N | wait steady");
       Wait(w[1]);
     } else if (cmd == "screenshot") {
-      if (w.size() != 2 && w.size() != 3) Fail("expected: screenshot FILE [WxH]");
       Screenshot(w[1], w.size() == 3 ? w[2] : "");
     } else if (cmd == "record") {
-      if (w.size() == 3 && w[1] == "start") {
+      if (w[1] == "start") {
         RecordStart(w[2]);
-      } else if (w.size() == 2 && w[1] == "stop") {
+      } else {
         if (!recording()) Fail("record stop without record start");
         Click("Stop recording");
         Frame({});
-      } else {
-        Fail("expected: record start FILE | record stop");
       }
     } else if (cmd == "expect") {
       Expect(w);
     } else if (cmd == "mark") {
-      need(1, "mark");
       const EngineStatus s = engine_->Status();
       marked_time_ = s.time;
       marked_step_ = static_cast<double>(s.step);
     } else if (cmd == "show") {
-      if (w.size() != 3 || w[1] != "panels" || (w[2] != "on" && w[2] != "off"))
-        Fail("expected: show panels on|off");
       if (Widget("Panels in frames").value != w[2]) Click("Panels in frames");
       Frame({});
     } else if (cmd == "quit") {
       return true;
-    } else {
-      Fail("unknown command '" + cmd + "'");
     }
     return false;
   }
@@ -288,7 +237,7 @@ class Session {
 
   void Wait(const std::string& what) {
     if (what.rfind("frames=", 0) == 0) {
-      const int n = std::atoi(what.c_str() + 7);
+      const long n = std::strtol(what.c_str() + 7, nullptr, 10);
       for (int k = 0; k < n; ++k) Frame({});
     } else if (what.rfind("t=", 0) == 0) {
       const double t = std::atof(what.c_str() + 2);
@@ -311,8 +260,6 @@ class Session {
           return;
       }
       Fail("the diagnostics did not settle");
-    } else {
-      Fail("expected: wait t=SECONDS | wait frames=N | wait steady");
     }
   }
 
@@ -335,7 +282,6 @@ class Session {
   }
 
   void Expect(const std::vector<std::string>& w) {
-    if (w.size() != 4) Fail("expected: expect \"LABEL\" == VALUE, or expect NAME OP VALUE");
     const std::string& name = w[1];
     const std::string& op = w[2];
     double got = 0, want = 0;
@@ -376,10 +322,7 @@ class Session {
     droplab::Frame resized;
     if (!size.empty()) {
       int width = 0, height = 0;
-      char tail = 0;
-      if (std::sscanf(size.c_str(), "%dx%d%c", &width, &height, &tail) != 2 || width < 16 || height < 16 ||
-          width > 8192 || height > 8192 || width % 2 || height % 2)
-        Fail("screenshot size: expected WxH, even, 16 to 8192, got " + size);
+      ParseScreenshotSize(size, width, height);
       auto& renderer = small_renderers_[{width, height}];
       if (!renderer) {
         std::string error;
@@ -536,9 +479,7 @@ int SessionCommand(int argc, char** argv) {
   try {
     std::ifstream in(script);
     if (!in) throw ScriptError(script + ": cannot open the script");
-    std::vector<Line> lines;
-    std::string text;
-    for (int n = 1; std::getline(in, text); ++n) lines.push_back({n, Split(text, n, script)});
+    const std::vector<ScriptLine> lines = ParseScript(in, script);
     Session session(script, width, height, out, overrides);
     const auto start = std::chrono::steady_clock::now();
     session.Run(lines);

@@ -1,5 +1,7 @@
 #include "state_file.h"
 
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -27,9 +29,24 @@ void WriteStateFile(const std::string& path, const Params& p, const State& s) {
   WriteFileAtomically(path, text);
 }
 
+namespace {
+
+// The whole field as a finite number, or false ("1.5e-3x", "nan" and "inf" are not).
+bool FiniteNumber(const std::string& text, double& v) {
+  char* end = nullptr;
+  v = std::strtod(text.c_str(), &end);
+  return !text.empty() && *end == '\0' && std::isfinite(v);
+}
+
+}  // namespace
+
 State ReadStateFile(const std::string& path, const Params& p) {
   std::ifstream in(path);
   if (!in) throw CaseError(path + ": cannot open the state file");
+  return ReadState(in, path, p);
+}
+
+State ReadState(std::istream& in, const std::string& path, const Params& p) {
   struct Row {
     Vec2 x, v, a;
     double rho, cbar;
@@ -39,6 +56,7 @@ State ReadStateFile(const std::string& path, const Params& p) {
   double time = 0;
   long long step = 0;
   bool have_header = false;
+  const double half = 0.5 * p.dx;
   std::string line;
   for (int n = 1; std::getline(in, line); ++n) {
     const std::string where = path + ":" + std::to_string(n) + ": ";
@@ -47,8 +65,9 @@ State ReadStateFile(const std::string& path, const Params& p) {
       std::istringstream h(line.substr(1));
       std::string key;
       h >> key;
-      if (key == "time" && !(h >> time)) throw CaseError(where + "expected '# time SECONDS'");
-      if (key == "step" && !(h >> step)) throw CaseError(where + "expected '# step N'");
+      if (key == "time" && !(h >> time && std::isfinite(time) && time >= 0))
+        throw CaseError(where + "expected '# time SECONDS', a time >= 0");
+      if (key == "step" && !(h >> step && step >= 0)) throw CaseError(where + "expected '# step N', N >= 0");
       continue;
     }
     if (!have_header) {
@@ -61,21 +80,28 @@ State ReadStateFile(const std::string& path, const Params& p) {
     int k = 0;
     while (k < 10 && std::getline(r, f[k], ',')) ++k;
     if (k != 9) throw CaseError(where + "expected 9 comma-separated values");
+    double v[9];
+    for (int c = 0; c < 9; ++c)
+      if (c != 5 && !FiniteNumber(f[c], v[c]))
+        throw CaseError(where + "expected a finite number in column " + std::to_string(c + 1) + ", got '" + f[c] + "'");
     Row row;
-    try {
-      row.x = Vec2(std::stod(f[0]), std::stod(f[1]));
-      row.v = Vec2(std::stod(f[2]), std::stod(f[3]));
-      row.rho = std::stod(f[4]);
-      row.a = Vec2(std::stod(f[6]), std::stod(f[7]));
-      row.cbar = std::stod(f[8]);
-    } catch (const std::exception&) {
-      throw CaseError(where + "expected numbers in every column but phase");
-    }
+    row.x = Vec2(v[0], v[1]);
+    row.v = Vec2(v[2], v[3]);
+    row.rho = v[4];
+    row.a = Vec2(v[6], v[7]);
+    row.cbar = v[8];
     row.phase = -1;
     for (size_t q = 0; q < p.phases.size(); ++q)
       if (p.phases[q].name == f[5]) row.phase = static_cast<int>(q);
     if (row.phase < 0) throw CaseError(where + "no phase named \"" + f[5] + "\" in the case");
     if (!(row.rho > 0)) throw CaseError(where + "density must be positive");
+    // A particle inside a wall would stop the run at its first step.
+    const auto& w = p.walls;
+    if ((w[kLeft].present && row.x.x() < p.domain_min.x() - half) ||
+        (w[kRight].present && row.x.x() > p.domain_max.x() + half) ||
+        (w[kBottom].present && row.x.y() < p.domain_min.y() - half) ||
+        (w[kTop].present && row.x.y() > p.domain_max.y() + half))
+      throw CaseError(where + "the particle lies inside a wall of the case");
     rows.push_back(row);
   }
   if (!have_header || rows.empty()) throw CaseError(path + ": no particles in the state file");

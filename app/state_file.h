@@ -8,6 +8,7 @@
 //   one row per fluid particle, 17 significant digits. With the acceleration and smoothed
 //   colour the next step starts from, a restart continues the run bit for bit.
 // Wall particles are not stored: they never move, and are rebuilt from the case.
+#include <istream>
 #include <string>
 
 #include "engine/params.h"
@@ -18,5 +19,7 @@ namespace droplab {
 void WriteStateFile(const std::string& path, const Params& params, const State& state);
 // Throws CaseError (case_file.h) naming the file and line on bad input.
 State ReadStateFile(const std::string& path, const Params& params);
+// The same from a stream; `path` names it in messages.
+State ReadState(std::istream& in, const std::string& path, const Params& params);
 
 }  // namespace droplab

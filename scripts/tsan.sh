@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The threaded parts under ThreadSanitizer, built in build-tsan/: the engine thread, scripted
 # sessions (engine and render threads) and droplab record (engine thread, snapshot queue, render
-# thread, the MP4 and PNG writers; its interrupt test runs the instrumented binary). Every session
+# thread, the MP4 and PNG writers; its interrupt test runs the instrumented binary; the other
+# Record tests exercise no threads of their own and run under ASan). Every session
 # test runs but the slider one: its 0.4 ms of simulation takes a quarter of an hour instrumented,
 # and the threads it uses are the ones the others use. Reports go to build-tsan/reports/
 # (scripts/sanitizer-env.sh) and fail the script; the suppressions name libraries only.
@@ -13,7 +14,7 @@ cmake --build build-tsan -j"$(nproc)" --target app_tests droplab
 source scripts/sanitizer-env.sh "$PWD/build-tsan/reports"
 status=0
 build-tsan/tests/app_tests \
-  --gtest_filter='EngineThread.*:Session.*:Record.*:*/RecordBadInput.*:-Session.SliderReachesTheEngineAndTheDropPullsBack' \
+  --gtest_filter='EngineThread.*:Session.*:Record.SameRecording*:Record.Interrupt*:-Session.SliderReachesTheEngineAndTheDropPullsBack' \
   || status=$?
 sanitizer_reports || status=1
 exit "$status"

@@ -2,6 +2,7 @@
 
 #include <stb_image.h>  // compiled into Debian's libstb: no implementation here
 
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -15,6 +16,10 @@ bool ReadPng(const std::string& path, Image& image, std::string* error) {
     return false;
   }
   const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  return ReadPngBytes(bytes, path, image, error);
+}
+
+bool ReadPngBytes(const std::string& bytes, const std::string& path, Image& image, std::string* error) {
   // stb_image reads many formats; a regression check compares PNGs only.
   static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   if (bytes.size() < 8 || std::memcmp(bytes.data(), kSignature, 8) != 0) {
@@ -22,6 +27,20 @@ bool ReadPng(const std::string& path, Image& image, std::string* error) {
     return false;
   }
   int w = 0, h = 0, n = 0;
+  const auto* raw = reinterpret_cast<const unsigned char*>(bytes.data());
+  if (bytes.size() > static_cast<size_t>(INT32_MAX)) {
+    *error = path + ": too large a file";
+    return false;
+  }
+  if (!stbi_info_from_memory(raw, static_cast<int>(bytes.size()), &w, &h, &n)) {
+    *error = path + ": broken PNG (" + stbi_failure_reason() + ")";
+    return false;
+  }
+  if (static_cast<long long>(w) * h > kMaxPngPixels) {
+    *error = path + ": " + std::to_string(w) + "x" + std::to_string(h) + " is larger than the " +
+             std::to_string(kMaxPngPixels) + " pixels read";
+    return false;
+  }
   unsigned char* data = stbi_load_from_memory(reinterpret_cast<const unsigned char*>(bytes.data()),
                                               static_cast<int>(bytes.size()), &w, &h, &n, 4);
   if (!data) {

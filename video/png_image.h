@@ -13,5 +13,11 @@ struct Image {
 
 // False, with a reason in `error`, for a file that cannot be read or is not a PNG.
 bool ReadPng(const std::string& path, Image& image, std::string* error);
+// The same from the bytes of a file; `name` names it in messages.
+bool ReadPngBytes(const std::string& bytes, const std::string& name, Image& image, std::string* error);
+
+// The largest image read, in pixels (8192 x 8192, the largest frame DropLab writes): a header
+// that claims more is refused before decoding, so a broken file cannot take gigabytes.
+inline constexpr long long kMaxPngPixels = 8192LL * 8192;
 
 }  // namespace droplab

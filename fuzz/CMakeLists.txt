@@ -1,0 +1,31 @@
+# libFuzzer targets (clang only: configure with -DCMAKE_CXX_COMPILER=clang++ -DDROPLAB_FUZZ=ON;
+# scripts/fuzz.sh does). Each reads what a user can hand DropLab and must end in a clear error
+# or a result, never a crash, a hang or a leak. Seed corpora are in corpus/<target>/.
+set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+
+function(droplab_fuzzer name)
+  add_executable(${name} ${ARGN})
+  target_compile_options(${name} PRIVATE ${fuzz_flags})
+  target_link_options(${name} PRIVATE ${fuzz_flags})
+endfunction()
+
+# The libraries the targets call are built instrumented too (coverage and ASan), in this
+# build tree only.
+set(instrumented -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
+foreach(lib droplab_engine droplab_case droplab_session_script)
+  target_compile_options(${lib} PRIVATE ${instrumented})
+endforeach()
+
+droplab_fuzzer(fuzz_case_file case_file_fuzzer.cpp)
+target_link_libraries(fuzz_case_file PRIVATE droplab_case)
+
+droplab_fuzzer(fuzz_session_script session_script_fuzzer.cpp)
+target_link_libraries(fuzz_session_script PRIVATE droplab_session_script)
+
+droplab_fuzzer(fuzz_state_file state_file_fuzzer.cpp)
+target_link_libraries(fuzz_state_file PRIVATE droplab_case)
+
+# The PNG reader with stb_image compiled here from Debian's header, so that the decoder is
+# instrumented too (Debian's libstb is not).
+droplab_fuzzer(fuzz_png png_fuzzer.cpp ../video/png_image.cpp stb_image_impl.cpp)
+target_include_directories(fuzz_png PRIVATE ${PROJECT_SOURCE_DIR} ${STB_INCLUDE_DIRS})

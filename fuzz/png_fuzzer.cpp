@@ -1,0 +1,16 @@
+// The PNG reader behind droplab compare: every input is an image or a reason.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "video/png_image.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  droplab::Image image;
+  std::string error;
+  const std::string bytes(reinterpret_cast<const char*>(data), size);
+  if (droplab::ReadPngBytes(bytes, "fuzz.png", image, &error) &&
+      image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4)
+    __builtin_trap();
+  return 0;
+}

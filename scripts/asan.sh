@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer over the parts that read what a
+# user types and the short engine tests, built in build-asan/. The subset, and why:
+#   engine_unit_tests, engine_interface_tests  every engine stage on small lattices (seconds)
+#   CaseFile, BadCaseFile, Check, Run          the case loader, --set, the guards, state files
+#                                              and outputs, restart, blow-up (short runs)
+#   Record, RecordBadInput, Session            the recorder, the PNG and MP4 writers, OSMesa
+#                                              and the session-script interpreter (all but the
+#                                              slider session, 0.4 ms of simulation)
+#   render_tests (Compare, Renderer, Mp4, Png) the PNG reader behind droplab compare, frames,
+#                                              the writers
+# The paper's cases (engine_case_tests, golden_tests) run tens of seconds each in Release and
+# exercise no code the subset does not; they run in the plain ctest pass. Reports go to
+# build-asan/reports/ (scripts/sanitizer-env.sh) and fail the script.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDROPLAB_BENCH=OFF \
+  -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" >/dev/null
+cmake --build build-asan -j"$(nproc)" --target engine_unit_tests engine_interface_tests app_tests \
+  render_tests droplab
+source scripts/sanitizer-env.sh "$PWD/build-asan/reports"
+status=0
+build-asan/tests/engine_unit_tests || status=$?
+build-asan/tests/engine_interface_tests || status=$?
+build-asan/tests/app_tests --gtest_filter='CaseFile.*:*BadCaseFile*:Check.*:Run.*:Record.*:*RecordBadInput*:Session.*:-Session.SliderReachesTheEngineAndTheDropPullsBack' || status=$?
+build-asan/tests/render_tests || status=$?
+sanitizer_reports || status=1
+exit "$status"

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (fuzz/) with clang in build-fuzz/ and runs each for SECONDS
+# (default 30) from its seed corpus in fuzz/corpus/<target>/. New inputs go to
+# build-fuzz/corpus/<target>/, never into the repository; a crash, leak, timeout or memory
+# blow-up stops the script with the input that caused it (build-fuzz/crash-*, libFuzzer's
+# names). Prints how many inputs each target ran. Usage: scripts/fuzz.sh [SECONDS] [TARGET...]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds="${1:-30}"
+shift || true
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(case_file session_script state_file png)
+case "$seconds" in ''|*[!0-9]*) echo "fuzz.sh: SECONDS must be a whole number, got '$seconds'" >&2; exit 2 ;; esac
+cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+  -DDROPLAB_FUZZ=ON -DDROPLAB_TESTS=OFF -DDROPLAB_BENCH=OFF >/dev/null
+cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]/#/fuzz_}"
+export ASAN_OPTIONS="detect_leaks=1" UBSAN_OPTIONS="print_stacktrace=1"
+for t in "${targets[@]}"; do
+  mkdir -p "build-fuzz/corpus/$t"
+  log="build-fuzz/fuzz_$t.log"
+  # -timeout: one input taking a second is a hang for readers of small files; -rss_limit_mb:
+  # one taking 2 GB is a blow-up. 4 KB inputs cover every structure these files have.
+  if ! (cd build-fuzz && "./fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 \
+      -max_len=4096 -print_final_stats=1 "corpus/$t" "../fuzz/corpus/$t") >"$log" 2>&1; then
+    tail -n 60 "$log" >&2
+    echo "fuzz.sh: $t failed; its log is $log" >&2
+    exit 1
+  fi
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
+  echo "fuzz: $t ran $runs inputs in $seconds s without a crash" >&2
+done
