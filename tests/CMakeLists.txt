@@ -20,7 +20,8 @@ droplab_test(engine_interface_tests engine/curvature_test.cpp engine/laplace_tes
   engine/still_fluid_test.cpp)
 droplab_test(engine_case_tests engine/tank_test.cpp engine/wetting_test.cpp
   engine/shear_test.cpp)
-droplab_test(app_tests app/case_file_test.cpp app/check_test.cpp app/run_test.cpp app/record_test.cpp
+droplab_test(app_tests app/case_file_test.cpp app/check_test.cpp app/session_script_test.cpp
+  app/state_file_test.cpp app/run_test.cpp app/record_test.cpp
   app/engine_thread_test.cpp app/session_test.cpp)
 target_link_libraries(app_tests PRIVATE PkgConfig::AVCODEC PkgConfig::AVFORMAT PkgConfig::AVUTIL
   PkgConfig::STB)

@@ -185,14 +185,20 @@ int CountFrames(const std::string& path) {
 
 TEST(Session, BadScriptsFailWithTheirLineAndLeaveAPlayableMovie) {
   const fs::path out = fs::temp_directory_path() / "droplab_session_bad";
+  // A line that is no command is refused before the script starts: nothing is run or written.
   Result r = RunScript("unknown", "load CASE\nrecord start m.mp4\nwait frames=3\nfrobnicate\n", out);
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("unknown.session:4: unknown command 'frobnicate'"), std::string::npos) << r.err;
-  EXPECT_GE(CountFrames((out / "m.mp4").string()), 3);
-
-  r = RunScript("widget", "load CASE\nclick \"Launch\"\n", out);
+  EXPECT_FALSE(fs::exists(out / "m.mp4"));
+  r = RunScript("frames", "load CASE\nwait frames=lots\n", out);
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find("widget.session:2: no widget \"Launch\" on screen"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("frames.session:2: wait frames=: expected a whole number"), std::string::npos) << r.err;
+
+  // One that fails while it runs stops there and leaves the movie playable.
+  r = RunScript("widget", "load CASE\nrecord start m.mp4\nwait frames=3\nclick \"Launch\"\n", out);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("widget.session:4: no widget \"Launch\" on screen"), std::string::npos) << r.err;
+  EXPECT_GE(CountFrames((out / "m.mp4").string()), 3);
 
   r = RunScript("outside", "load CASE\nclick \"Record\"\n", out, "640x360");  // too small for it
   EXPECT_EQ(r.code, 1);
