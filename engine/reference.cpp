@@ -12,7 +12,8 @@ Diagnostics ReferenceAnswers(const Params& p, int n_main) {
     const double th = p.walls[kLeft].contact_angle_deg * kPi / 180.0;
     const double W = p.domain_max.x() - p.domain_min.x();
     const double c = std::cos(th), s = std::sin(th);
-    const double sign = c > 0 ? 1.0 : (c < 0 ? -1.0 : 0.0);
+    // cos(90 degrees) is 6e-17 in binary, not 0: a level within that of flat is flat.
+    const double sign = std::abs(c) < 1e-12 ? 0.0 : (c > 0 ? 1.0 : -1.0);
     double rise = 0, centre = 0;
     if (sign != 0) {
       const double R = W / (2 * std::abs(c));
