@@ -1,10 +1,23 @@
 #!/usr/bin/env bash
-# Builds DropLab if needed and runs every test: first the threaded parts under ThreadSanitizer
-# (scripts/tsan.sh), then the whole suite with ctest (unit, interface, the paper's cases,
-# renderer, recording, sessions).
+# Builds DropLab if needed and runs every test:
+#   1. the threaded parts under ThreadSanitizer (scripts/tsan.sh),
+#   2. the input readers, short engine tests, recorder and sessions under AddressSanitizer,
+#      LeakSanitizer and UndefinedBehaviorSanitizer (scripts/asan.sh),
+#   3. each libFuzzer target for 30 s from its seed corpus (scripts/fuzz.sh 30),
+#   4. the whole suite with ctest (unit, interface, the paper's cases, renderer, recording,
+#      sessions, golden frames).
+# Any sanitizer report, fuzzer crash or failed test fails it. Extra arguments go to ctest.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+start=$(date +%s)
+phase() { echo "test.sh: $1 ($(( $(date +%s) - start )) s so far)" >&2; }
 scripts/setup.sh
+phase "ThreadSanitizer"
 scripts/tsan.sh
+phase "AddressSanitizer and UndefinedBehaviorSanitizer"
+scripts/asan.sh
+phase "fuzzing"
+scripts/fuzz.sh 30
+phase "ctest"
 cd build
 ctest --output-on-failure --timeout 900 "$@"

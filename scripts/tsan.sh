@@ -4,12 +4,18 @@
 # thread, the MP4 and PNG writers; its interrupt test runs the instrumented binary; the other
 # Record tests exercise no threads of their own and run under ASan). Every session
 # test runs but the slider one: its 0.4 ms of simulation takes a quarter of an hour instrumented,
-# and the threads it uses are the ones the others use. Reports go to build-tsan/reports/
-# (scripts/sanitizer-env.sh) and fail the script; the suppressions name libraries only.
+# and the threads it uses are the ones the others use. The solver's stages are built without
+# instrumentation (engine/CMakeLists.txt, DROPLAB_SOLVER_FLAGS): with OpenMP on one thread they
+# run on the engine thread alone, so no race can lie inside them, and instrumented they made
+# these tests ten times slower. Everything that hands data between threads (snapshots, the
+# engine thread, the queue, the renderer, the writers) is instrumented. Reports go to
+# build-tsan/reports/ (scripts/sanitizer-env.sh) and fail the script; the suppressions name
+# libraries only.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDROPLAB_BENCH=OFF \
-  -DCMAKE_CXX_FLAGS="-fsanitize=thread" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" >/dev/null
+  -DCMAKE_CXX_FLAGS="-fsanitize=thread" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" \
+  -DDROPLAB_SOLVER_FLAGS="-fno-sanitize=thread" >/dev/null
 cmake --build build-tsan -j"$(nproc)" --target app_tests droplab
 source scripts/sanitizer-env.sh "$PWD/build-tsan/reports"
 status=0
