@@ -1,6 +1,8 @@
 // A free oil drop in water settles to the Laplace pressure jump sigma / R (2D).
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "engine/solver.h"
 #include "test_cases.h"
 
@@ -26,7 +28,11 @@ TEST(Laplace, FreeDropPressureJump) {
   }
   const double jump = in / n_in - out / n_out, expected = test::kSigma / R;
   RecordProperty("pressure_jump_Pa", std::to_string(jump));
-  EXPECT_NEAR(jump, expected, 0.05 * expected);
+  std::printf("pressure jump %.2f Pa, sigma / R = %.2f Pa (%+.2f %%)\n", jump, expected,
+              100 * (jump / expected - 1));
+  // Measured: 837.2 Pa against 841.25, -0.49 %. The tolerance is that plus one percentage
+  // point, so a regression of a percent or two fails.
+  EXPECT_NEAR(jump, expected, (0.0049 + 0.01) * expected);
 }
 
 }  // namespace
