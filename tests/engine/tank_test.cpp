@@ -1,29 +1,33 @@
 // The meniscus in the tank (METHOD.md section 6) at the paper's resolution, as set up in
 // app/validation.cpp: neutral (90 degree) lid and floor, so that at 30 degrees the water cannot
 // reach the lid and wet it, and a drag of 250 / s against the 30 to 40 ms slosh. The case file's
-// background pressure keeps the water from creeping up the walls through the oil.
+// background pressure keeps the water from creeping up the walls through the oil. Wall rise on
+// both sides and the level at the centre, as the validation table shows them.
 #include <gtest/gtest.h>
 
-#include <cmath>
+#include <map>
 
 #include "app/validation.h"
+#include "pinned.h"
 #include "test_paths.h"
 
 namespace droplab {
 namespace {
 
+// Errors measured on 2026-12-16 (the README's accuracy table), relative to the reference.
+const std::map<std::string, std::vector<test::Pinned>> kMeasured = {
+    {"tank_30", {{"rise_left", -0.0029}, {"rise_right", -0.0022}, {"level_centre", +0.0103}}},
+    {"tank_60", {{"rise_left", -0.0175}, {"rise_right", -0.0173}, {"level_centre", +0.0177}}},
+    {"tank_120", {{"rise_left", +0.0036}, {"rise_right", +0.0058}, {"level_centre", -0.0131}}},
+};
+
 class Tank : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(Tank, WallRiseMatchesTheArc) {
+TEST_P(Tank, MeniscusMatchesTheArc) {
   const ValidationRun& run = FindValidationRun(GetParam());
   RunSummary s;
   ASSERT_EQ(RunValidation(run, test::CasesDir(), test::TempOut(run.name), 0, s), 0) << s.message;
-  for (const char* side : {"rise_left", "rise_right"}) {
-    const double measured = s.equilibrium.mean.Get(side), expected = s.reference.Get(side);
-    RecordProperty(side, std::to_string(measured));
-    RecordProperty("reference", std::to_string(expected));
-    EXPECT_NEAR(measured, expected, 0.05 * std::abs(expected)) << side << ", " << run.name;
-  }
+  test::ExpectWithinPinned(s, run.name, kMeasured.at(run.name));
 }
 
 INSTANTIATE_TEST_SUITE_P(Angles, Tank, ::testing::Values("tank_30", "tank_60", "tank_120"));
