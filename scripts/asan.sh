@@ -5,8 +5,10 @@
 #   CaseFile, BadCaseFile, Check, Run          the case loader, --set, the guards, state files
 #                                              and outputs, restart, blow-up (short runs)
 #   Record, RecordBadInput, Session            the recorder, the PNG and MP4 writers, OSMesa
-#                                              and the session-script interpreter (all but the
-#                                              slider session, 0.4 ms of simulation)
+#                                              and the session-script interpreter
+# Left out, to keep this phase near three minutes: the slider session (0.4 ms of simulation),
+# the screenshot session (a minute; it repeats a session the others make) and the 1- and
+# 2-thread run comparison (a minute; the same code as the other Run tests).
 #   render_tests (Compare, Renderer, Mp4, Png) the PNG reader behind droplab compare, frames,
 #                                              the writers
 # The paper's cases (engine_case_tests, golden_tests) run tens of seconds each in Release and
@@ -23,7 +25,8 @@ source scripts/sanitizer-env.sh "$PWD/build-asan/reports"
 status=0
 build-asan/tests/engine_unit_tests || status=$?
 build-asan/tests/engine_interface_tests || status=$?
-build-asan/tests/app_tests --gtest_filter='CaseFile.*:*BadCaseFile*:Check.*:Run.*:Record.*:*RecordBadInput*:Session.*:-Session.SliderReachesTheEngineAndTheDropPullsBack' || status=$?
+build-asan/tests/app_tests --gtest_filter='CaseFile.*:*BadCaseFile*:Check.*:SessionScript.*:StateFile.*:Run.*:Record.*:*RecordBadInput*:Session.*:-Session.SliderReachesTheEngineAndTheDropPullsBack:Session.ScreenshotsShowThePanelsOnlyWhenAskedAndRepeatExactly:Run.OneAndTwoThreadsWriteTheSameBytes' \
+  || status=$?
 build-asan/tests/render_tests || status=$?
 sanitizer_reports || status=1
 exit "$status"
