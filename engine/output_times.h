@@ -1,5 +1,5 @@
 #pragma once
-// The times a run stops at for its outputs (series.csv rows, movie frames, session frames).
+// The times a run stops at for its outputs (series.csv rows of `run`, frames of `record`).
 // Output k is at k * interval, computed from k and never by adding intervals up, so rounding
 // can neither add an output nor drop one; a time within `tolerance` of an output time (a
 // fraction of the time step) is that output time. Example: 50 * 2e-6 is
