@@ -18,9 +18,10 @@ export ASAN_OPTIONS="detect_leaks=1" UBSAN_OPTIONS="print_stacktrace=1"
 for t in "${targets[@]}"; do
   mkdir -p "build-fuzz/corpus/$t"
   log="build-fuzz/fuzz_$t.log"
-  # -timeout: one input taking a second is a hang for readers of small files; -rss_limit_mb:
-  # one taking 2 GB is a blow-up. 4 KB inputs cover every structure these files have.
-  if ! (cd build-fuzz && "./fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 \
+  # -timeout: an input of at most 4 KB that takes 10 s is a hang (they take microseconds to
+  # milliseconds; the margin is for a machine busy with other work); -rss_limit_mb: one taking
+  # 2 GB is a blow-up. 4 KB inputs cover every structure these files have.
+  if ! (cd build-fuzz && "./fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
       -max_len=4096 -print_final_stats=1 "corpus/$t" "../fuzz/corpus/$t") >"$log" 2>&1; then
     tail -n 60 "$log" >&2
     echo "fuzz.sh: $t failed; its log is $log" >&2

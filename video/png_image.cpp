@@ -19,7 +19,8 @@ bool ReadPng(const std::string& path, Image& image, std::string* error) {
   return ReadPngBytes(bytes, path, image, error);
 }
 
-bool ReadPngBytes(const std::string& bytes, const std::string& path, Image& image, std::string* error) {
+bool ReadPngBytes(const std::string& bytes, const std::string& path, Image& image, std::string* error,
+                  long long max_pixels) {
   // stb_image reads many formats; a regression check compares PNGs only.
   static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   if (bytes.size() < 8 || std::memcmp(bytes.data(), kSignature, 8) != 0) {
@@ -36,9 +37,9 @@ bool ReadPngBytes(const std::string& bytes, const std::string& path, Image& imag
     *error = path + ": broken PNG (" + stbi_failure_reason() + ")";
     return false;
   }
-  if (static_cast<long long>(w) * h > kMaxPngPixels) {
+  if (static_cast<long long>(w) * h > max_pixels) {
     *error = path + ": " + std::to_string(w) + "x" + std::to_string(h) + " is larger than the " +
-             std::to_string(kMaxPngPixels) + " pixels read";
+             std::to_string(max_pixels) + " pixels read";
     return false;
   }
   unsigned char* data = stbi_load_from_memory(reinterpret_cast<const unsigned char*>(bytes.data()),

@@ -13,11 +13,13 @@ struct Image {
 
 // False, with a reason in `error`, for a file that cannot be read or is not a PNG.
 bool ReadPng(const std::string& path, Image& image, std::string* error);
-// The same from the bytes of a file; `name` names it in messages.
-bool ReadPngBytes(const std::string& bytes, const std::string& name, Image& image, std::string* error);
-
 // The largest image read, in pixels (8192 x 8192, the largest frame DropLab writes): a header
 // that claims more is refused before decoding, so a broken file cannot take gigabytes.
 inline constexpr long long kMaxPngPixels = 8192LL * 8192;
+
+// The same from the bytes of a file; `name` names it in messages. The fuzz target lowers
+// `max_pixels` so that each input decodes in milliseconds.
+bool ReadPngBytes(const std::string& bytes, const std::string& name, Image& image, std::string* error,
+                  long long max_pixels = kMaxPngPixels);
 
 }  // namespace droplab
