@@ -29,3 +29,7 @@ target_link_libraries(fuzz_state_file PRIVATE droplab_case)
 # instrumented too (Debian's libstb is not).
 droplab_fuzzer(fuzz_png png_fuzzer.cpp ../video/png_image.cpp stb_image_impl.cpp)
 target_include_directories(fuzz_png PRIVATE ${PROJECT_SOURCE_DIR} ${STB_INCLUDE_DIRS})
+# Found by this target in Debian's stb_image: a PNG with an empty IDAT chunk first makes
+# stbi__getn call memcpy(NULL, src, 0), which UBSan's nonnull-attribute check stops at. It
+# copies nothing, and the header is not ours to change, so that one check is off for stb alone.
+set_source_files_properties(stb_image_impl.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=nonnull-attribute)
