@@ -6,10 +6,11 @@ add_library(droplab_engine STATIC params.cpp state.cpp reference.cpp snapshot.cp
 target_include_directories(droplab_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(droplab_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 
-# Extra flags for the solver's stages only. The ThreadSanitizer build leaves them
-# uninstrumented (scripts/tsan.sh): they run on the engine thread alone there (OpenMP on one
-# thread), while what crosses threads (snapshots, the engine thread's commands and status, the
-# queue, the renderer and writers) stays instrumented.
+# Extra flags for the solver's stages only (a list). The sanitizer builds keep them at -O2
+# while the rest is built at -O1, and the ThreadSanitizer build leaves them uninstrumented
+# (scripts/tsan.sh): they run on the engine thread alone there (OpenMP on one thread), while
+# what crosses threads (snapshots, the engine thread's commands and status, the queue, the
+# renderer and writers) stays instrumented.
 set(DROPLAB_SOLVER_FLAGS "" CACHE STRING "extra compile flags for the solver's stages")
 if(DROPLAB_SOLVER_FLAGS)
   set_source_files_properties(${solver_stages} PROPERTIES COMPILE_OPTIONS "${DROPLAB_SOLVER_FLAGS}")

@@ -13,9 +13,11 @@
 # libraries only.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# -O1 -g1 (line tables) halves the compile time of -O2 -g; the solver's stages keep -O2.
 cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDROPLAB_BENCH=OFF \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DCMAKE_CXX_FLAGS="-fsanitize=thread" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" \
-  -DDROPLAB_SOLVER_FLAGS="-fno-sanitize=thread" >/dev/null
+  -DDROPLAB_SOLVER_FLAGS="-fno-sanitize=thread;-O2" >/dev/null
 cmake --build build-tsan -j"$(nproc)" --target app_tests droplab
 source scripts/sanitizer-env.sh "$PWD/build-tsan/reports"
 status=0

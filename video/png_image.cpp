@@ -19,6 +19,24 @@ bool ReadPng(const std::string& path, Image& image, std::string* error) {
   return ReadPngBytes(bytes, path, image, error);
 }
 
+namespace {
+
+// Whether every chunk (4-byte length, type, data, CRC) fits in what is left of the file.
+// stb_image trusts the lengths and allocates what they claim: a 77-byte file asked for 2 GB.
+bool ChunksFit(const std::string& bytes) {
+  const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
+  std::uint64_t at = 8;  // after the signature
+  while (at + 8 <= bytes.size()) {
+    const std::uint64_t length = (std::uint64_t(b[at]) << 24) | (std::uint64_t(b[at + 1]) << 16) |
+                                 (std::uint64_t(b[at + 2]) << 8) | std::uint64_t(b[at + 3]);
+    if (at + 12 + length > bytes.size()) return false;
+    at += 12 + length;
+  }
+  return true;
+}
+
+}  // namespace
+
 bool ReadPngBytes(const std::string& bytes, const std::string& path, Image& image, std::string* error,
                   long long max_pixels) {
   // stb_image reads many formats; a regression check compares PNGs only.
@@ -31,6 +49,10 @@ bool ReadPngBytes(const std::string& bytes, const std::string& path, Image& imag
   const auto* raw = reinterpret_cast<const unsigned char*>(bytes.data());
   if (bytes.size() > static_cast<size_t>(INT32_MAX)) {
     *error = path + ": too large a file";
+    return false;
+  }
+  if (!ChunksFit(bytes)) {
+    *error = path + ": broken PNG (a chunk is longer than the file)";
     return false;
   }
   if (!stbi_info_from_memory(raw, static_cast<int>(bytes.size()), &w, &h, &n)) {

@@ -50,6 +50,11 @@ std::string Write(const fs::path& dir, const std::string& name, const Image& im)
   return p;
 }
 
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
 struct Outcome {
   int code;
   std::string out, err;
@@ -129,6 +134,20 @@ TEST(Compare, UnusableInputExitsTwo) {
   r = Compare({a, (d / "text.png").string()});
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("text.png: not a PNG"), std::string::npos) << r.err;
+  // A chunk that claims more bytes than the file has (stb_image would allocate what it claims)
+  // and a header that claims more than 8192 x 8192 pixels.
+  std::string png = Slurp(a);
+  png.replace(33, 4, std::string("\x7f\xff\xff\xf0", 4));  // the length of the chunk after IHDR
+  std::ofstream(d / "long_chunk.png", std::ios::binary) << png;
+  r = Compare({a, (d / "long_chunk.png").string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("long_chunk.png: broken PNG (a chunk is longer than the file)"), std::string::npos) << r.err;
+  png = Slurp(a);
+  png.replace(16, 8, std::string("\x00\x00\x27\x10\x00\x00\x27\x10", 8));  // 10000 x 10000
+  std::ofstream(d / "huge.png", std::ios::binary) << png;
+  r = Compare({a, (d / "huge.png").string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("huge.png: 10000x10000 is larger than the 67108864 pixels read"), std::string::npos) << r.err;
   r = Compare({a, (d / "absent.png").string()});
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("absent.png: cannot open"), std::string::npos) << r.err;
