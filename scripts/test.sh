@@ -19,5 +19,9 @@ scripts/asan.sh
 phase "fuzzing"
 scripts/fuzz.sh 30
 phase "ctest"
+# OpenMP threads that wait at a barrier sleep at once instead of spinning. On a machine busy with
+# other work a spinning thread takes the core its partner needs: tank_60 took 143 s beside a CPU
+# hog with libgomp's default and 75 s with this; alone, 43 s and 52 s. Results do not change.
+export OMP_WAIT_POLICY=PASSIVE
 cd build
 ctest --output-on-failure --timeout 900 "$@"
