@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include "app/case_file.h"
+#include "app/case/case_file.h"
 #include "engine/snapshot.h"
 #include "render/frame_renderer.h"
 #include "video/mp4_writer.h"
@@ -48,7 +48,8 @@ void RenderFrame(benchmark::State& bench) {
   }
   bench.SetLabel(std::string(kCases[c]) + (encode ? " render+encode" : " render"));
   bench.counters["particles"] = snap.size();
-  bench.counters["frames_per_second"] = benchmark::Counter(bench.iterations(), benchmark::Counter::kIsRate);
+  bench.counters["frames_per_second"] =
+      benchmark::Counter(bench.iterations(), benchmark::Counter::kIsRate);
 }
 
 BENCHMARK(RenderFrame)

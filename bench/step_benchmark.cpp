@@ -8,7 +8,7 @@
 #include <limits>
 #include <string>
 
-#include "app/case_file.h"
+#include "app/case/case_file.h"
 #include "engine/solver.h"
 
 namespace {
@@ -19,8 +19,9 @@ void WettingStep(benchmark::State& bench) {
   omp_set_num_threads(threads > 0 ? threads : omp_get_num_procs());
   char dx[32];
   std::snprintf(dx, sizeof dx, "%.17g", 5e-6 / refine);
-  droplab::Params p =
-      droplab::LoadCase(DROPLAB_SOURCE_DIR "/cases/wetting.toml", {std::string("particles.dx=") + dx}).params;
+  droplab::Params p = droplab::LoadCase(DROPLAB_SOURCE_DIR "/cases/wetting.toml",
+                                        {std::string("particles.dx=") + dx})
+                          .params;
   droplab::Solver solver(p);
   constexpr double kNoStop = std::numeric_limits<double>::infinity();
   // Past the first touch of the drop, into the spreading that most of a run is made of.

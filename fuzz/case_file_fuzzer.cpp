@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "app/case_estimate.h"
-#include "app/case_file.h"
+#include "app/case/case_estimate.h"
+#include "app/case/case_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::string text(reinterpret_cast<const char*>(data), size);

@@ -5,8 +5,8 @@
 #include <sstream>
 #include <string>
 
-#include "app/case_file.h"
-#include "app/state_file.h"
+#include "app/case/case_file.h"
+#include "app/case/state_file.h"
 
 namespace {
 

@@ -9,8 +9,8 @@
 # Left out, to keep this phase near three minutes: the slider session (0.4 ms of simulation),
 # the screenshot session (a minute; it repeats a session the others make) and the 1- and
 # 2-thread run comparison (a minute; the same code as the other Run tests).
-#   render_tests (Compare, Renderer, Mp4, Png) the PNG reader behind droplab compare, frames,
-#                                              the writers
+#   Compare                                    the PNG reader behind droplab compare
+#   render_tests (Renderer, Mp4, Png)          frames, the writers
 # The paper's cases (engine_case_tests, golden_tests) run tens of seconds each in Release and
 # exercise no code the subset does not; they run in the plain ctest pass. Reports go to
 # build-asan/reports/ (scripts/sanitizer-env.sh) and fail the script.
@@ -22,13 +22,16 @@ flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-fr
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDROPLAB_BENCH=OFF \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DDROPLAB_SOLVER_FLAGS="-O2" \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" >/dev/null
-cmake --build build-asan -j"$(nproc)" --target engine_unit_tests engine_interface_tests app_tests \
-  render_tests droplab
+cmake --build build-asan -j"$(nproc)" --target engine_unit_tests engine_interface_tests case_tests \
+  cli_tests interactive_tests render_tests droplab
 source scripts/sanitizer-env.sh "$PWD/build-asan/reports"
 status=0
 build-asan/tests/engine_unit_tests || status=$?
 build-asan/tests/engine_interface_tests || status=$?
-build-asan/tests/app_tests --gtest_filter='CaseFile.*:*BadCaseFile*:Check.*:SessionScript.*:StateFile.*:Run.*:Record.*:*RecordBadInput*:Session.*:-Session.SliderReachesTheEngineAndTheDropPullsBack:Session.ScreenshotsShowThePanelsOnlyWhenAskedAndRepeatExactly:Run.OneAndTwoThreadsWriteTheSameBytes' \
+build-asan/tests/case_tests --gtest_filter='-Run.OneAndTwoThreadsWriteTheSameBytes' || status=$?
+build-asan/tests/cli_tests || status=$?
+build-asan/tests/interactive_tests \
+  --gtest_filter='-Session.SliderReachesTheEngineAndTheDropPullsBack:Session.ScreenshotsShowThePanelsOnlyWhenAskedAndRepeatExactly' \
   || status=$?
 build-asan/tests/render_tests || status=$?
 sanitizer_reports || status=1

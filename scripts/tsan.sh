@@ -18,11 +18,12 @@ cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDROPLAB_BENCH=OFF \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DCMAKE_CXX_FLAGS="-fsanitize=thread" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" \
   -DDROPLAB_SOLVER_FLAGS="-fno-sanitize=thread;-O2" >/dev/null
-cmake --build build-tsan -j"$(nproc)" --target app_tests droplab
+cmake --build build-tsan -j"$(nproc)" --target interactive_tests cli_tests droplab
 source scripts/sanitizer-env.sh "$PWD/build-tsan/reports"
 status=0
-build-tsan/tests/app_tests \
-  --gtest_filter='EngineThread.*:Session.*:Record.SameRecording*:Record.Interrupt*:-Session.SliderReachesTheEngineAndTheDropPullsBack' \
+build-tsan/tests/interactive_tests \
+  --gtest_filter='EngineThread.*:Session.*:-Session.SliderReachesTheEngineAndTheDropPullsBack' \
   || status=$?
+build-tsan/tests/cli_tests --gtest_filter='Record.SameRecording*:Record.Interrupt*' || status=$?
 sanitizer_reports || status=1
 exit "$status"

@@ -1,13 +1,20 @@
+# Tests, folder by folder as the code: engine/ (the solver and the paper's cases), case/ (case
+# files, state files, runs), cli/ (the commands), interactive/ (engine thread, scripts, sessions),
+# render/ (renderer and writers), golden/ (frames of replayed sessions). support/ holds the
+# helpers they share. Each target links only what its folder's code needs.
 include(GoogleTest)
 
-# Tests that build a case in code share these helpers.
-add_library(droplab_test_cases STATIC engine/test_cases.cpp engine/test_paths.cpp engine/capture.cpp)
-target_link_libraries(droplab_test_cases PUBLIC droplab_app GTest::gtest)
-target_include_directories(droplab_test_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Helpers that need the engine and the case library only.
+add_library(droplab_test_support STATIC support/test_cases.cpp support/test_paths.cpp
+  support/capture.cpp support/grid_snapshot.cpp)
+target_link_libraries(droplab_test_support PUBLIC droplab_case droplab_engine GTest::gtest)
+target_include_directories(droplab_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
+# droplab_test(NAME SOURCES... LIBS libraries...)
 function(droplab_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE droplab_test_cases droplab_app GTest::gtest_main)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "LIBS")
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE droplab_test_support ${arg_LIBS} GTest::gtest_main)
   # Physics tests run whole cases for tens of seconds: no discovery-time per-test timeout.
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "DROPLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
@@ -15,22 +22,28 @@ endfunction()
 
 droplab_test(engine_unit_tests engine/kernel_test.cpp engine/cspm_test.cpp engine/snapshot_test.cpp
   engine/adhesion_test.cpp engine/neighbours_test.cpp engine/diagnostics_test.cpp
-  engine/wall_colour_test.cpp engine/output_times_test.cpp engine/reference_test.cpp)
+  engine/wall_colour_test.cpp engine/output_times_test.cpp engine/reference_test.cpp
+  LIBS droplab_case droplab_engine)
 droplab_test(engine_interface_tests engine/curvature_test.cpp engine/laplace_test.cpp
-  engine/still_fluid_test.cpp)
-droplab_test(engine_case_tests engine/tank_test.cpp engine/wetting_test.cpp
-  engine/shear_test.cpp)
-droplab_test(app_tests app/case_file_test.cpp app/check_test.cpp app/session_script_test.cpp
-  app/state_file_test.cpp app/run_test.cpp app/record_test.cpp
-  app/engine_thread_test.cpp app/session_test.cpp)
-target_link_libraries(app_tests PRIVATE PkgConfig::AVCODEC PkgConfig::AVFORMAT PkgConfig::AVUTIL
-  PkgConfig::STB)
-# The interrupt test runs the real program in a child process.
-target_compile_definitions(app_tests PRIVATE DROPLAB_BIN="$<TARGET_FILE:droplab>")
-add_dependencies(app_tests droplab)
-droplab_test(render_tests render/renderer_test.cpp render/video_test.cpp render/compare_test.cpp
-  render/grid_snapshot.cpp)
-target_link_libraries(render_tests PRIVATE PkgConfig::STB PkgConfig::AVCODEC PkgConfig::AVFORMAT
+  engine/still_fluid_test.cpp LIBS droplab_case droplab_engine)
+droplab_test(engine_case_tests engine/tank_test.cpp engine/wetting_test.cpp engine/shear_test.cpp
+  LIBS droplab_case droplab_engine)
+droplab_test(case_tests case/case_file_test.cpp case/state_file_test.cpp case/run_test.cpp
+  LIBS droplab_case droplab_engine)
+
+droplab_test(interactive_tests interactive/session_script_test.cpp
+  interactive/engine_thread_test.cpp interactive/session_test.cpp LIBS droplab_interactive)
+target_link_libraries(interactive_tests PRIVATE PkgConfig::STB PkgConfig::AVCODEC PkgConfig::AVFORMAT
   PkgConfig::AVUTIL)
-# Golden frames (tests/golden/README.md): the sessions replayed and compared with the PNGs.
-droplab_test(golden_tests golden/golden_test.cpp)
+
+droplab_test(cli_tests cli/check_test.cpp cli/record_test.cpp cli/compare_test.cpp
+  LIBS droplab_cli PkgConfig::AVCODEC PkgConfig::AVFORMAT PkgConfig::AVUTIL PkgConfig::STB)
+# The interrupt test runs the real program in a child process.
+target_compile_definitions(cli_tests PRIVATE DROPLAB_BIN="$<TARGET_FILE:droplab>")
+add_dependencies(cli_tests droplab)
+
+droplab_test(render_tests render/renderer_test.cpp render/video_test.cpp
+  LIBS droplab_render droplab_video PkgConfig::STB PkgConfig::AVCODEC PkgConfig::AVFORMAT
+  PkgConfig::AVUTIL)
+# Golden frames (golden/README.md): the sessions replayed and compared with the PNGs.
+droplab_test(golden_tests golden/golden_test.cpp LIBS droplab_interactive)

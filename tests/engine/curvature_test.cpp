@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "engine/solver.h"
-#include "test_cases.h"
+#include "support/test_cases.h"
 
 namespace droplab {
 namespace {

@@ -2,16 +2,17 @@
 // the particles of a case get a smoothed colour made from the signed distance to an analytic arc
 // or cap, and the diagnostics must return that shape's wall rise or contact length. This is the
 // measurement alone, no physics: its error here is the error it adds to every validation run.
+#include "engine/diagnostics.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "app/case_file.h"
-#include "engine/diagnostics.h"
+#include "app/case/case_file.h"
 #include "engine/reference.h"
 #include "engine/setup.h"
-#include "test_paths.h"
+#include "support/test_paths.h"
 
 namespace droplab {
 namespace {

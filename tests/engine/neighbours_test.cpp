@@ -1,12 +1,13 @@
 // The pair list holds exactly the pairs within 2h, across periodic edges, after particles move.
+#include "engine/neighbours.h"
+
 #include <gtest/gtest.h>
 
 #include <random>
 #include <set>
 
-#include "engine/neighbours.h"
 #include "engine/setup.h"
-#include "test_cases.h"
+#include "support/test_cases.h"
 
 namespace droplab {
 namespace {

@@ -1,13 +1,14 @@
 // Output times are k * interval computed from k, and a stop that rounding puts a few ulps from
 // an output or event time is that time: no extra frame or row, no step of 1e-20 s.
+#include "engine/output_times.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
-#include "app/case_file.h"
-#include "engine/output_times.h"
+#include "app/case/case_file.h"
 #include "engine/solver.h"
-#include "test_paths.h"
+#include "support/test_paths.h"
 
 namespace droplab {
 namespace {
@@ -23,7 +24,10 @@ std::vector<double> Stops(double interval, double t_end, double tolerance) {
 TEST(OutputTimes, IntervalsThatAreNotBinaryFractionsGiveOneOutputPerInterval) {
   // 50 * 2e-6 = 9.999999999999999e-05 and 10 * 1e-6 = 9.999999999999999e-06 fall short of the
   // end time: they are the output at the end, not one an ulp before it.
-  struct Case { double interval, t_end; size_t outputs; };
+  struct Case {
+    double interval, t_end;
+    size_t outputs;
+  };
   for (const Case c : {Case{2e-6, 1e-4, 51}, Case{1e-6, 1e-5, 11}, Case{3e-6, 2.1e-5, 8},
                        Case{0.1, 1.0, 11}, Case{1e-3, 60e-3, 61}, Case{4e-6, 1e-5, 4}}) {
     const std::vector<double> stops = Stops(c.interval, c.t_end, 1e-3 * 1e-7);
@@ -63,7 +67,8 @@ TEST(OutputTimes, AnEventAnUlpFromAnOutputTakesNoStepOfItsOwn) {
   // The event happened: the water moves.
   double vmax = 0;
   for (int i = 0; i < solver.state().n_fluid; ++i)
-    if (solver.state().phase[i] == e.phase) vmax = std::max(vmax, std::abs(solver.state().vel[i].x()));
+    if (solver.state().phase[i] == e.phase)
+      vmax = std::max(vmax, std::abs(solver.state().vel[i].x()));
   EXPECT_GT(vmax, 0.01);
 }
 

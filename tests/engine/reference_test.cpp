@@ -1,14 +1,15 @@
 // The analytic answers (engine/reference.cpp) against the numbers printed in METHOD.md
 // section 6, and against shapes computed here another way: the meniscus arc and the drop's cap
 // built as circles and their areas integrated numerically, instead of the closed forms.
+#include "engine/reference.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "engine/reference.h"
-#include "test_cases.h"
+#include "support/test_cases.h"
 
 namespace droplab {
 namespace {
@@ -37,7 +38,9 @@ Params Tank(double theta_deg) {
 // The level, relative to the flat start, where the arc meets the wall and at the middle: the
 // arc is the circle through both walls at the contact angle, placed so that the liquid's area
 // is the flat level's.
-struct Meniscus { double rise, centre; };
+struct Meniscus {
+  double rise, centre;
+};
 Meniscus ArcByIntegration(double theta_deg, double W) {
   const double th = theta_deg * kPi / 180, R = W / (2 * std::abs(std::cos(th)));
   const double s = std::cos(th) > 0 ? 1.0 : -1.0;  // wetting: the arc bends down, centre above
@@ -48,7 +51,9 @@ Meniscus ArcByIntegration(double theta_deg, double W) {
 }
 
 TEST(Reference, TankMatchesMethodAndTheIntegratedArc) {
-  struct Printed { double theta, rise_mm, centre_mm; };
+  struct Printed {
+    double theta, rise_mm, centre_mm;
+  };
   // METHOD.md section 6: wall rise 1.024 mm and centre drop 0.420 mm at 30 degrees, 0.453 and
   // 0.217 mm at 60, printed to the micrometre.
   for (const Printed m : {Printed{30, 1.024, -0.420}, Printed{60, 0.453, -0.217}}) {
@@ -71,10 +76,12 @@ TEST(Reference, TankMatchesMethodAndTheIntegratedArc) {
 // centre at height -R cos theta), its area integrated column by column.
 double CapArea(double R, double th) {
   const double c = -R * std::cos(th);
-  return Integrate([&](double x) {
-    const double s = std::sqrt(std::max(0.0, R * R - x * x));
-    return std::max(0.0, (c + s) - std::max(0.0, c - s));
-  }, -R, R);
+  return Integrate(
+      [&](double x) {
+        const double s = std::sqrt(std::max(0.0, R * R - x * x));
+        return std::max(0.0, (c + s) - std::max(0.0, c - s));
+      },
+      -R, R);
 }
 
 TEST(Reference, DropMatchesMethodAndTheIntegratedCap) {
@@ -83,7 +90,9 @@ TEST(Reference, DropMatchesMethodAndTheIntegratedCap) {
   Params p;
   p.diagnostics = DiagnosticsKind::kDrop;
   p.dx = std::sqrt(area / n_main);
-  struct Printed { double theta, length_mm; };
+  struct Printed {
+    double theta, length_mm;
+  };
   // METHOD.md section 6: L = 0.235, 0.170 and 0.116 mm at 60, 90 and 120 degrees.
   for (const Printed m : {Printed{60, 0.235}, Printed{90, 0.170}, Printed{120, 0.116}}) {
     for (WallSpec& w : p.walls) w.contact_angle_deg = m.theta;

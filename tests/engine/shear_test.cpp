@@ -1,8 +1,8 @@
 // The shear case runs to the paper's last frame, 0.34 ms, and the flow moves the drop downstream.
 #include <gtest/gtest.h>
 
-#include "app/run_command.h"
-#include "test_paths.h"
+#include "app/case/run_case.h"
+#include "support/test_paths.h"
 
 namespace droplab {
 namespace {

@@ -1,8 +1,9 @@
 // A snapshot is a copy: it holds the state's values, flags walls, and does not follow the solver.
+#include "engine/snapshot.h"
+
 #include <gtest/gtest.h>
 
-#include "engine/snapshot.h"
-#include "test_cases.h"
+#include "support/test_cases.h"
 
 namespace droplab {
 namespace {

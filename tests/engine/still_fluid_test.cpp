@@ -6,7 +6,7 @@
 
 #include "engine/setup.h"
 #include "engine/solver.h"
-#include "test_cases.h"
+#include "support/test_cases.h"
 
 namespace droplab {
 namespace {

@@ -1,15 +1,15 @@
 // The meniscus in the tank (METHOD.md section 6) at the paper's resolution, as set up in
-// app/validation.cpp: neutral (90 degree) lid and floor, so that at 30 degrees the water cannot
-// reach the lid and wet it, and a drag of 250 / s against the 30 to 40 ms slosh. The case file's
-// background pressure keeps the water from creeping up the walls through the oil. Wall rise on
-// both sides and the level at the centre, as the validation table shows them.
+// app/case/validation_runs.cpp: neutral (90 degree) lid and floor, so that at 30 degrees the water
+// cannot reach the lid and wet it, and a drag of 250 / s against the 30 to 40 ms slosh. The case
+// file's background pressure keeps the water from creeping up the walls through the oil. Wall rise
+// on both sides and the level at the centre, as the validation table shows them.
 #include <gtest/gtest.h>
 
 #include <map>
 
-#include "app/validation.h"
-#include "pinned.h"
-#include "test_paths.h"
+#include "app/case/validation_runs.h"
+#include "support/pinned.h"
+#include "support/test_paths.h"
 
 namespace droplab {
 namespace {

@@ -9,11 +9,11 @@
 #include <cmath>
 #include <numbers>
 
-#include "app/case_file.h"
+#include "app/case/case_file.h"
 #include "engine/setup.h"
 #include "engine/solver.h"
 #include "engine/wall_adhesion.h"
-#include "test_paths.h"
+#include "support/test_paths.h"
 
 namespace droplab {
 namespace {

@@ -1,14 +1,14 @@
 // The oil drop wets the wall to the circular cap of its own area (METHOD.md section 6), at the
-// paper's resolution, as set up in app/validation.cpp (drag against the ringing, last quarter
-// of 0.6 ms averaged): contact length, height and both fitted angles, as the validation table
-// shows them.
+// paper's resolution, as set up in app/case/validation_runs.cpp (drag against the ringing, last
+// quarter of 0.6 ms averaged): contact length, height and both fitted angles, as the validation
+// table shows them.
 #include <gtest/gtest.h>
 
 #include <map>
 
-#include "app/validation.h"
-#include "pinned.h"
-#include "test_paths.h"
+#include "app/case/validation_runs.h"
+#include "support/pinned.h"
+#include "support/test_paths.h"
 
 namespace droplab {
 namespace {
@@ -17,12 +17,21 @@ namespace {
 // reference, angles in degrees above the contact angle. The angles' bias of 0.6 to 1.8 degrees
 // is most of the contact lengths' error (README, Accuracy).
 const std::map<std::string, std::vector<test::Pinned>> kMeasured = {
-    {"wetting_60", {{"contact_length", -0.0075}, {"height", +0.0037}, {"angle_left", 0.598},
-                    {"angle_right", 0.595}}},
-    {"wetting_90", {{"contact_length", -0.0233}, {"height", +0.0111}, {"angle_left", 1.834},
-                    {"angle_right", 1.849}}},
-    {"wetting_120", {{"contact_length", -0.0080}, {"height", +0.0035}, {"angle_left", 1.451},
-                     {"angle_right", 1.453}}},
+    {"wetting_60",
+     {{"contact_length", -0.0075},
+      {"height", +0.0037},
+      {"angle_left", 0.598},
+      {"angle_right", 0.595}}},
+    {"wetting_90",
+     {{"contact_length", -0.0233},
+      {"height", +0.0111},
+      {"angle_left", 1.834},
+      {"angle_right", 1.849}}},
+    {"wetting_120",
+     {{"contact_length", -0.0080},
+      {"height", +0.0035},
+      {"angle_left", 1.451},
+      {"angle_right", 1.453}}},
 };
 
 class Wetting : public ::testing::TestWithParam<const char*> {};

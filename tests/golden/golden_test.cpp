@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <set>
 
-#include "app/session.h"
+#include "app/interactive/session.h"
 #include "golden/tolerance.h"
 #include "video/image_compare.h"
 
@@ -26,12 +26,14 @@ fs::path SourceDir() {
 
 // Runs tests/golden/NAME.session (case paths are relative to the source tree) into a fresh
 // folder; extra arguments go to the session command.
-fs::path RunGoldenSession(const std::string& name, const std::string& tag, std::vector<std::string> extra = {}) {
+fs::path RunGoldenSession(const std::string& name, const std::string& tag,
+                          std::vector<std::string> extra = {}) {
   const fs::path out = fs::temp_directory_path() / ("droplab_golden_" + tag);
   fs::remove_all(out);
   const fs::path here = fs::current_path();
   fs::current_path(SourceDir());
-  std::vector<std::string> args = {"droplab", "session", "tests/golden/" + name + ".session", "--out", out.string()};
+  std::vector<std::string> args = {"droplab", "session", "tests/golden/" + name + ".session",
+                                   "--out", out.string()};
   args.insert(args.end(), extra.begin(), extra.end());
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
@@ -54,7 +56,8 @@ std::set<std::string> Frames(const fs::path& dir, const std::string& prefix) {
 Comparison CompareWithGolden(const fs::path& actual_png, const std::string& name) {
   Image expected, actual;
   std::string error;
-  EXPECT_TRUE(ReadPng((SourceDir() / "tests/golden/frames" / name).string(), expected, &error)) << error;
+  EXPECT_TRUE(ReadPng((SourceDir() / "tests/golden/frames" / name).string(), expected, &error))
+      << error;
   EXPECT_TRUE(ReadPng(actual_png.string(), actual, &error)) << error;
   if (expected.width != actual.width || expected.height != actual.height) {
     ADD_FAILURE() << name << ": size " << actual.width << "x" << actual.height << ", golden "
@@ -75,9 +78,9 @@ void CheckCase(const std::string& name) {
     if (!fs::exists(out / f)) continue;
     const Comparison c = CompareWithGolden(out / f, f);
     EXPECT_LE(c.fraction, kMaxFraction)
-        << f << ": " << c.differing << " pixels differ (largest channel difference " << c.max_channel
-        << "); see where with: droplab compare tests/golden/frames/" << f << " " << (out / f).string()
-        << " --diff diff.png";
+        << f << ": " << c.differing << " pixels differ (largest channel difference "
+        << c.max_channel << "); see where with: droplab compare tests/golden/frames/" << f << " "
+        << (out / f).string() << " --diff diff.png";
   }
 }
 
@@ -88,11 +91,14 @@ TEST(Golden, Shear) { CheckCase("shear"); }
 // A small change of physics must show: the wetting drop at 61 degrees instead of 60 differs
 // from the golden frame at 0.265 ms beyond the tolerance.
 TEST(Golden, CatchAContactAngleOneDegreeOff) {
-  const fs::path out = RunGoldenSession("wetting", "wetting_61", {"--set", "surface.contact_angle=61"});
-  const Comparison c = CompareWithGolden(out / "wetting_0.265ms_phase.png", "wetting_0.265ms_phase.png");
+  const fs::path out =
+      RunGoldenSession("wetting", "wetting_61", {"--set", "surface.contact_angle=61"});
+  const Comparison c =
+      CompareWithGolden(out / "wetting_0.265ms_phase.png", "wetting_0.265ms_phase.png");
   EXPECT_GT(c.fraction, kMaxFraction);
-  std::printf("61 instead of 60 degrees: %lld pixels (%.2f %%) differ, largest channel difference %d\n",
-              c.differing, 100 * c.fraction, c.max_channel);
+  std::printf(
+      "61 instead of 60 degrees: %lld pixels (%.2f %%) differ, largest channel difference %d\n",
+      c.differing, 100 * c.fraction, c.max_channel);
 }
 
 }  // namespace

@@ -6,10 +6,10 @@
 #include <map>
 #include <numbers>
 
-#include "grid_snapshot.h"
 #include "render/colour_maps.h"
 #include "render/field_sampler.h"
 #include "render/frame_renderer.h"
+#include "support/grid_snapshot.h"
 
 namespace droplab {
 namespace {
@@ -17,7 +17,8 @@ namespace {
 // A 40 x 20 lattice of particles, dx = 1, phase 0 left half and phase 1 right half, one wall
 // row below.
 Snapshot Lattice() {
-  return test::GridSnapshot(40, 20, 1.0, [](const Vec2& p) { return p.x() < 20 ? 0 : 1; }, true);
+  return test::GridSnapshot(
+      40, 20, 1.0, [](const Vec2& p) { return p.x() < 20 ? 0 : 1; }, true);
 }
 
 Rgb PixelAt(const Frame& f, const Vec2& p) {
@@ -103,14 +104,16 @@ TEST(Renderer, InterfaceOfADiscIsAClosedLineAtItsRadius) {
   const CubicSpline2D k(s.h);
   for (int i = 0; i < s.n_fluid; ++i) {
     double sum = 0;
-    for (int j = 0; j < s.n_fluid; ++j) sum += (s.phase[j] == 1) * k.W((s.pos[i] - s.pos[j]).norm());
+    for (int j = 0; j < s.n_fluid; ++j)
+      sum += (s.phase[j] == 1) * k.W((s.pos[i] - s.pos[j]).norm());
     s.cbar[i] = sum;
   }
   const FieldSampler field(s);
   const auto segs = InterfaceSegments(field, {5, 0}, {35, 20}, 0.5);
   ASSERT_GT(segs.size(), 40u);
   double worst = 0;
-  for (const auto& [a, b] : segs) worst = std::max({worst, std::abs((a - c).norm() - R), std::abs((b - c).norm() - R)});
+  for (const auto& [a, b] : segs)
+    worst = std::max({worst, std::abs((a - c).norm() - R), std::abs((b - c).norm() - R)});
   // Within one particle spacing (a pixel at one pixel per spacing) of the lattice disc's radius.
   EXPECT_LT(worst, 1.0);
   // Closed: every end point is shared by exactly two segments.
@@ -172,7 +175,8 @@ TEST(Renderer, ImGuiPanelIsDrawnIntoTheFrame) {
   const Frame with = r->Render(s, v, data);
   const Frame without = r->Render(s, v);
   // The title bar at (100, 15): ImGui's title colour there, and the scene without panels.
-  const ImVec4 title = ImGui::GetStyle().Colors[ImGuiCol_TitleBgActive];  // the only window: focused
+  const ImVec4 title =
+      ImGui::GetStyle().Colors[ImGuiCol_TitleBgActive];  // the only window: focused
   const Rgb got = PixelAt(with, {100, 15});
   const Rgb scene = PixelAt(without, {100, 15});
   EXPECT_NE(got, scene);

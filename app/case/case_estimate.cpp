@@ -1,0 +1,53 @@
+#include "app/case/case_estimate.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+
+#include "engine/state.h"
+
+namespace droplab {
+namespace {
+
+// Every particle's arrays in State; wall particles have five more.
+constexpr double kStateBytes =
+    6 * sizeof(Vec2) + 8 * sizeof(double) + sizeof(int) + sizeof(std::uint8_t);
+constexpr double kWallBytes = 2 * sizeof(Vec2) + 2 * sizeof(double) + sizeof(int);
+// One pair of the per-step pair list (j, W, grad W, x_ij) and one candidate index.
+constexpr double kPairBytes = sizeof(int) + sizeof(double) + 2 * sizeof(Vec2);
+constexpr double kCandidateBytes = sizeof(int);
+// Per particle in the neighbour search: pair offsets and counts, the candidates' offsets, the
+// positions at the last rebuild, the cell of each particle and the cell lists.
+constexpr double kSearchBytes = 4 * sizeof(int) + sizeof(Vec2) + sizeof(int);
+
+}  // namespace
+
+CaseEstimate EstimateCase(const Params& p) {
+  CaseEstimate e;
+  const double nx = std::round((p.domain_max.x() - p.domain_min.x()) / p.dx);
+  const double ny = std::round((p.domain_max.y() - p.domain_min.y()) / p.dx);
+  const auto layers = [&](Side s) { return p.walls[s].present ? double(p.walls[s].layers) : 0.0; };
+  e.fluid_sites = nx * ny;
+  e.wall = (nx + layers(kLeft) + layers(kRight)) * (ny + layers(kBottom) + layers(kTop)) - nx * ny;
+  const double outputs = std::floor(p.t_end / p.output_interval + 1e-9);
+  const bool end_on_an_output =
+      std::abs(p.t_end - outputs * p.output_interval) < 1e-9 * p.output_interval;
+  e.rows = 1 + outputs + (end_on_an_output ? 0 : 1);
+  // Neighbours within 2h (the pairs) and within 2h plus the half-h skin (the candidates), on
+  // the initial lattice.
+  const double pairs = std::numbers::pi * std::pow(2 * p.h_over_dx, 2);
+  const double candidates = std::numbers::pi * std::pow(2.5 * p.h_over_dx, 2);
+  const double per_particle =
+      kStateBytes + pairs * kPairBytes + candidates * kCandidateBytes + kSearchBytes;
+  e.bytes = (e.fluid_sites + e.wall) * per_particle + e.wall * kWallBytes;
+  return e;
+}
+
+double DefaultMemoryLimit() {
+  return 0.5 * static_cast<double>(sysconf(_SC_PHYS_PAGES)) *
+         static_cast<double>(sysconf(_SC_PAGESIZE));
+}
+
+}  // namespace droplab

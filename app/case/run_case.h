@@ -1,0 +1,25 @@
+#pragma once
+// A case run to its end with its output files (series.csv, summary.json, state.csv): what
+// `droplab run` and `droplab validate` do, and what the physics tests call.
+#include <string>
+#include <vector>
+
+#include "app/case/outputs.h"
+
+namespace droplab {
+
+struct RunOptions {
+  std::string case_path;
+  std::vector<std::string> overrides;
+  std::string out_dir;  // default: out/<case name>
+  int threads = 0;      // 0: OpenMP's default
+  std::string restart;
+  bool progress = true;  // progress, the closing line and the paths written; off: silent
+};
+
+// Exit codes: 0 done, 1 bad input (nothing written), 3 the run blew up, 130 interrupted.
+// What summary.json and series.csv hold is also handed back where the pointers are given.
+int RunCase(const RunOptions& options, RunSummary* summary_out = nullptr,
+            Series* series_out = nullptr);
+
+}  // namespace droplab

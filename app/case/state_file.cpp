@@ -1,0 +1,143 @@
+#include "app/case/state_file.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "app/case/case_file.h"
+#include "app/case/outputs.h"
+#include "engine/setup.h"
+
+namespace droplab {
+namespace {
+constexpr const char* kHeader = "x,y,vx,vy,rho,phase,ax,ay,cbar";
+}  // namespace
+
+void WriteStateFile(const std::string& path, const Params& p, const State& s) {
+  std::string text = "# DropLab state, version 1\n";
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "# time %.17g\n# step %lld\n%s\n", s.time,
+                static_cast<long long>(s.step), kHeader);
+  text += buf;
+  for (int i = 0; i < s.n_fluid; ++i) {
+    std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g,%.17g,%.17g\n",
+                  s.pos[i].x(), s.pos[i].y(), s.vel[i].x(), s.vel[i].y(), s.rho[i],
+                  p.phases[s.phase[i]].name.c_str(), s.accel[i].x(), s.accel[i].y(), s.cbar[i]);
+    text += buf;
+  }
+  WriteFileAtomically(path, text);
+}
+
+namespace {
+
+// The whole field as a finite number, or false ("1.5e-3x", "nan" and "inf" are not).
+bool FiniteNumber(const std::string& text, double& v) {
+  char* end = nullptr;
+  v = std::strtod(text.c_str(), &end);
+  return !text.empty() && *end == '\0' && std::isfinite(v);
+}
+
+}  // namespace
+
+State ReadStateFile(const std::string& path, const Params& p) {
+  std::ifstream in(path);
+  if (!in) throw CaseError(path + ": cannot open the state file");
+  return ReadState(in, path, p);
+}
+
+State ReadState(std::istream& in, const std::string& path, const Params& p) {
+  struct Row {
+    Vec2 x, v, a;
+    double rho, cbar;
+    int phase;
+  };
+  std::vector<Row> rows;
+  double time = 0;
+  long long step = 0;
+  bool have_header = false;
+  const double half = 0.5 * p.dx;
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    const std::string where = path + ":" + std::to_string(n) + ": ";
+    if (line.empty()) continue;
+    if (line[0] == '#') {
+      std::istringstream h(line.substr(1));
+      std::string key;
+      h >> key;
+      if (key == "time" && !(h >> time && std::isfinite(time) && time >= 0))
+        throw CaseError(where + "expected '# time SECONDS', a time >= 0");
+      if (key == "step" && !(h >> step && step >= 0))
+        throw CaseError(where + "expected '# step N', N >= 0");
+      continue;
+    }
+    if (!have_header) {
+      if (line != kHeader) throw CaseError(where + "expected the header " + kHeader);
+      have_header = true;
+      continue;
+    }
+    std::istringstream r(line);
+    std::string f[10];
+    int k = 0;
+    while (k < 10 && std::getline(r, f[k], ',')) ++k;
+    if (k != 9) throw CaseError(where + "expected 9 comma-separated values");
+    double v[9];
+    for (int c = 0; c < 9; ++c)
+      if (c != 5 && !FiniteNumber(f[c], v[c]))
+        throw CaseError(where + "expected a finite number in column " + std::to_string(c + 1) +
+                        ", got '" + f[c] + "'");
+    Row row;
+    row.x = Vec2(v[0], v[1]);
+    row.v = Vec2(v[2], v[3]);
+    row.rho = v[4];
+    row.a = Vec2(v[6], v[7]);
+    row.cbar = v[8];
+    row.phase = -1;
+    for (size_t q = 0; q < p.phases.size(); ++q)
+      if (p.phases[q].name == f[5]) row.phase = static_cast<int>(q);
+    if (row.phase < 0) throw CaseError(where + "no phase named \"" + f[5] + "\" in the case");
+    if (!(row.rho > 0)) throw CaseError(where + "density must be positive");
+    // A particle inside a wall would stop the run at its first step.
+    const auto& w = p.walls;
+    if ((w[kLeft].present && row.x.x() < p.domain_min.x() - half) ||
+        (w[kRight].present && row.x.x() > p.domain_max.x() + half) ||
+        (w[kBottom].present && row.x.y() < p.domain_min.y() - half) ||
+        (w[kTop].present && row.x.y() > p.domain_max.y() + half))
+      throw CaseError(where + "the particle lies inside a wall of the case");
+    rows.push_back(row);
+  }
+  if (!have_header || rows.empty()) throw CaseError(path + ": no particles in the state file");
+
+  const State walls = BuildInitialState(p);
+  State s;
+  const int nf = static_cast<int>(rows.size());
+  s.Resize(nf + walls.n_wall(), nf);
+  s.time = time;
+  s.step = step;
+  for (int i = 0; i < nf; ++i) {
+    const Phase& ph = p.phases[rows[i].phase];
+    s.pos[i] = rows[i].x;
+    s.vel[i] = rows[i].v;
+    s.rho[i] = rows[i].rho;
+    s.phase[i] = rows[i].phase;
+    s.mass[i] = ph.rest_density * p.dx * p.dx;
+    s.volume[i] = s.mass[i] / s.rho[i];
+    s.colour[i] = rows[i].phase == p.main_phase ? 1.0 : 0.0;
+    s.accel[i] = rows[i].a;
+    s.cbar[i] = rows[i].cbar;
+  }
+  for (int k = 0; k < walls.n_wall(); ++k) {
+    const int i = nf + k, w = walls.n_fluid + k;
+    s.pos[i] = walls.pos[w];
+    s.rho[i] = walls.rho[w];
+    s.volume[i] = walls.volume[w];
+  }
+  s.wall_normal = walls.wall_normal;
+  s.wall_cos = walls.wall_cos;
+  s.wall_sin = walls.wall_sin;
+  s.wall_probe = walls.wall_probe;
+  s.wall_side = walls.wall_side;
+  return s;
+}
+
+}  // namespace droplab

@@ -1,0 +1,90 @@
+#include "app/case/validation_runs.h"
+
+#include <stdexcept>
+
+#include "app/case/run_case.h"
+
+namespace droplab {
+namespace {
+
+const ValidationRun& FindIn(const std::vector<ValidationRun>& runs, const std::string& name) {
+  for (const ValidationRun& r : runs)
+    if (r.name == name) return r;
+  throw std::invalid_argument("no validation run named " + name);
+}
+
+}  // namespace
+
+const std::vector<ValidationRun>& ValidationRuns() {
+  static const std::vector<ValidationRun> runs = [] {
+    std::vector<ValidationRun> r;
+    const auto at_twice_resolution = [](ValidationRun run, const std::string& dx) {
+      run.name += "_fine";
+      run.overrides.push_back("particles.dx=" + dx);
+      run.why += "; twice the paper's resolution";
+      return run;
+    };
+    // The drag: at 150 / s the 30 degree meniscus overshoots to +10 % at 30 ms, comes within
+    // four spacings of the lid and is pulled up to it; at 250 / s it comes up from below.
+    for (int a : {30, 60, 120}) {
+      const std::string s = std::to_string(a);
+      r.push_back({"tank_" + s,
+                   "tank",
+                   {"walls.left.contact_angle=" + s, "walls.right.contact_angle=" + s,
+                    "walls.top.contact_angle=90", "walls.bottom.contact_angle=90",
+                    "damping.rate=250", "time.end=60e-3", "time.output_interval=1e-3"},
+                   {"rise_left", "rise_right", "level_centre"},
+                   "side walls at " + s +
+                       " deg, neutral lid and floor (so the water cannot wet the "
+                       "lid), drag 250/s against the 30-40 ms slosh, 60 ms, last fifth averaged"});
+    }
+    // The same at twice the paper's resolution (dx = 31.25 um, four times the particles, about
+    // four minutes each): how the near-wall error shrinks with dx. Not run by the tests.
+    for (size_t k = 0; k < 3; ++k) r.push_back(at_twice_resolution(r[k], "31.25e-6"));
+    for (int a : {60, 90, 120}) {
+      const std::string s = std::to_string(a);
+      r.push_back({"wetting_" + s,
+                   "wetting",
+                   {"surface.contact_angle=" + s, "damping.rate=1e4", "time.end=0.6e-3",
+                    "diagnostics.equilibrium_fraction=0.25"},
+                   {"contact_length", "height", "angle_left", "angle_right"},
+                   "all walls at " + s +
+                       " deg, drag 1e4/s against the 0.23 ms ringing, 0.6 ms, "
+                       "last quarter averaged"});
+    }
+    // The smallest drop for its contact length (12 spacings in radius), at twice the paper's
+    // resolution: about three minutes. Not run by the tests.
+    r.push_back(at_twice_resolution(FindIn(r, "wetting_120"), "2.5e-6"));
+    // The paper's own wall rules (METHOD.md section 3 as written: the wall copies the colour in
+    // front of it, every contact-line particle within 2h is turned, the wall particles' normals
+    // take part in the curvature), to show what the defaults change. Not run by the tests.
+    for (const char* name : {"tank_30", "wetting_60", "wetting_90", "wetting_120"}) {
+      ValidationRun paper = FindIn(r, name);
+      paper.name += "_paper_rules";
+      paper.overrides.insert(paper.overrides.end(),
+                             {"surface.wall_colour=normal", "surface.turned_depth=3",
+                              "surface.curvature_from_walls=true"});
+      paper.why += "; the paper's wall colour, turned depth and curvature";
+      r.push_back(paper);
+    }
+    return r;
+  }();
+  return runs;
+}
+
+const ValidationRun& FindValidationRun(const std::string& name) {
+  return FindIn(ValidationRuns(), name);
+}
+
+int RunValidation(const ValidationRun& run, const std::string& cases_dir,
+                  const std::string& out_dir, int threads, RunSummary& summary, Series* series) {
+  RunOptions opt;
+  opt.case_path = cases_dir + "/" + run.case_name + ".toml";
+  opt.overrides = run.overrides;
+  opt.out_dir = out_dir;
+  opt.threads = threads;
+  opt.progress = false;
+  return RunCase(opt, &summary, series);
+}
+
+}  // namespace droplab

@@ -1,0 +1,127 @@
+#include "app/cli/check_command.h"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/case/case_estimate.h"
+#include "app/case/case_file.h"
+#include "engine/solver.h"
+
+namespace droplab {
+namespace {
+
+struct CheckOptions {
+  std::string case_path;
+  std::vector<std::string> overrides;
+  bool time = false;
+  int threads = 0;
+};
+
+// The timed sample: at least this many steps, and more until this much wall time has passed.
+constexpr int kSampleSteps = 10;
+constexpr double kSampleSeconds = 1.0;
+
+void PrintCase(const Case& c, const Solver& solver) {
+  const Params& p = solver.params();
+  const State& s = solver.state();
+  const CaseEstimate e = EstimateCase(p);
+  std::printf("case: %s (%s)\n", c.name.c_str(), c.path.c_str());
+  std::printf("particles:");
+  for (size_t ph = 0; ph < p.phases.size(); ++ph) {
+    int n = 0;
+    for (int i = 0; i < s.n_fluid; ++i) n += s.phase[i] == static_cast<int>(ph);
+    std::printf(" %s %d,", p.phases[ph].name.c_str(), n);
+  }
+  std::printf(" wall %d (%d in all)\n", s.n_wall(), s.size());
+  std::printf("memory: about %.3g MB (limit %.3g GB, limits.memory_gb)\n", e.bytes / 1e6,
+              c.memory_limit_bytes / 1e9);
+  std::printf("dx: %.6g m, h: %.6g m (%.6g dx)\n", p.dx, p.h(), p.h_over_dx);
+  std::printf("sound speed c0: %.6g m/s\n", p.sound_speed);
+  const StepLimits l = solver.limits();
+  std::printf(
+      "first time step: %.4g s, set by the %s limit (force %.4g, capillary %.4g, "
+      "viscous %.4g, acoustic %.4g s)\n",
+      l.Min(), l.Limiting(), l.force, l.capillary, l.viscous, l.acoustic);
+  std::printf("steps to time.end = %.6g s: about %.0f at the first step\n", p.t_end,
+              std::ceil(p.t_end / l.Min()));
+  std::printf("output rows: %.0f (every %.6g s)\n", e.rows, p.output_interval);
+}
+
+// Times a few steps and scales them to the whole run.
+void PrintTimeEstimate(Solver& solver) {
+  const Params& p = solver.params();
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const double sim0 = solver.state().time;
+  int steps = 0;
+  double seconds = 0;
+  while (steps < kSampleSteps || seconds < kSampleSeconds) {
+    if (solver.state().time >= p.t_end) break;
+    if (auto err = solver.Step(p.t_end)) {
+      std::printf("run time: not estimated, the sample blew up: %s\n", err->c_str());
+      return;
+    }
+    ++steps;
+    seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+  const double per_sim_second = seconds / (solver.state().time - sim0);
+  std::printf("run time: about %.3g s on %d threads (from %d timed steps, %.3g s)\n",
+              per_sim_second * p.t_end, omp_get_max_threads(), steps, seconds);
+}
+
+}  // namespace
+
+int CheckCommand(int argc, char** argv) {
+  CheckOptions o;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--set" && i + 1 < argc) {
+      o.overrides.push_back(argv[++i]);
+    } else if (a == "--time") {
+      o.time = true;
+    } else if (a == "--threads" && i + 1 < argc) {
+      char* end = nullptr;
+      const long n = std::strtol(argv[++i], &end, 10);
+      if (*end != '\0' || n < 1 || n > 1024) {
+        std::fprintf(stderr, "droplab: --threads: expected a whole number from 1 to 1024\n");
+        return 1;
+      }
+      o.threads = static_cast<int>(n);
+    } else if (a.rfind("--", 0) == 0) {
+      std::fprintf(stderr, "droplab: check: unknown option or missing value: %s\n", a.c_str());
+      return 1;
+    } else if (o.case_path.empty()) {
+      o.case_path = a;
+    } else {
+      std::fprintf(stderr, "droplab: check: unexpected argument %s\n", a.c_str());
+      return 1;
+    }
+  }
+  if (o.case_path.empty()) {
+    std::fprintf(stderr, "droplab: check: which case? e.g. droplab check cases/wetting.toml\n");
+    return 1;
+  }
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  Case c;
+  std::unique_ptr<Solver> solver;
+  try {
+    c = LoadCase(o.case_path, o.overrides);
+    solver = std::make_unique<Solver>(c.params);
+    CheckOutputInterval("time.output_interval", c.params.output_interval, solver->limits());
+  } catch (const CaseError& e) {
+    std::fprintf(stderr, "droplab: %s\n", e.what());
+    return 1;
+  }
+  PrintCase(c, *solver);
+  if (o.time) PrintTimeEstimate(*solver);
+  return 0;
+}
+
+}  // namespace droplab

@@ -1,0 +1,80 @@
+#include "app/cli/validate_command.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "app/case/validation_runs.h"
+
+namespace droplab {
+
+int ValidateCommand(int argc, char** argv) {
+  std::string cases = "cases", out = "out/validate";
+  int threads = 0;
+  std::vector<const ValidationRun*> chosen;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--cases" && i + 1 < argc)
+      cases = argv[++i];
+    else if (a == "--out" && i + 1 < argc)
+      out = argv[++i];
+    else if (a == "--threads" && i + 1 < argc)
+      threads = std::atoi(argv[++i]);
+    else {
+      try {
+        chosen.push_back(&FindValidationRun(a));
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "droplab validate: %s\n", e.what());
+        return 1;
+      }
+    }
+  }
+  if (chosen.empty())
+    for (const ValidationRun& r : ValidationRuns()) chosen.push_back(&r);
+
+  std::string accuracy =
+      "| run | quantity | measured | reference | error |\n| --- | --- | --- | --- | --- |\n";
+  std::string timing =
+      "| run | particles | steps | wall time (s) | particle-steps/s | threads |\n"
+      "| --- | --- | --- | --- | --- | --- |\n";
+  int worst = 0;
+  for (const ValidationRun* run : chosen) {
+    std::fprintf(stderr, "validate: %s ...\n", run->name.c_str());
+    RunSummary s;
+    const int code = RunValidation(*run, cases, out + "/" + run->name, threads, s);
+    if (code != 0) {
+      worst = code;
+      accuracy += "| " + run->name + " | (run failed: " + s.message + ") | | | |\n";
+      continue;
+    }
+    char row[256];
+    for (const std::string& q : run->compared) {
+      const double m = s.equilibrium.mean.Get(q), ref = s.reference.Get(q);
+      const bool angle = q.rfind("angle", 0) == 0;
+      const double scale = angle ? 1.0 : 1e3;  // lengths in mm
+      const char* unit = angle ? "deg" : "mm";
+      // A level that left the field of view (water at the lid) must not pass unseen.
+      const double undefined = s.equilibrium.undefined.Get(q);
+      char note[64] = "";
+      if (undefined > 0)
+        std::snprintf(note, sizeof note, " (undefined in %.0f of %d rows)", undefined,
+                      s.equilibrium.rows);
+      std::snprintf(row, sizeof row, "| %s | %s (%s) | %.4g%s | %.4g | %+.1f %% |\n",
+                    run->name.c_str(), q.c_str(), unit, m * scale, note, ref * scale,
+                    100 * (m - ref) / std::abs(ref));
+      accuracy += row;
+    }
+    int particles = 0;
+    for (const auto& [name, n] : s.particles) particles += n;
+    std::snprintf(row, sizeof row, "| %s | %d | %lld | %.1f | %.3g | %d |\n", run->name.c_str(),
+                  particles, s.steps, s.wall_time, s.particle_steps_per_second, s.threads);
+    timing += row;
+  }
+  std::printf("%s\n%s", accuracy.c_str(), timing.c_str());
+  return worst;
+}
+
+}  // namespace droplab

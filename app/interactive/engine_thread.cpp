@@ -1,0 +1,184 @@
+#include "app/interactive/engine_thread.h"
+
+#include <chrono>
+
+namespace droplab {
+namespace {
+using Clock = std::chrono::steady_clock;
+}
+
+EngineThread::EngineThread(Params params, bool start_paused, bool publish_while_running)
+    : solver_(std::make_unique<Solver>(params)),
+      params_copy_(params),
+      paused_(start_paused),
+      publish_while_running_(publish_while_running) {
+  latest_ = TakeSnapshot(*solver_);
+  status_.paused = paused_;
+  thread_ = std::thread([this] { Loop(); });
+}
+
+EngineThread::~EngineThread() {
+  {
+    std::lock_guard lock(mutex_);
+    quit_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void EngineThread::Send(EngineCommand c) {
+  {
+    std::lock_guard lock(mutex_);
+    commands_.push_back(std::move(c));
+  }
+  wake_.notify_all();
+}
+
+EngineStatus EngineThread::Status() const {
+  std::lock_guard lock(mutex_);
+  return status_;
+}
+
+Snapshot EngineThread::LatestSnapshot() const {
+  std::lock_guard lock(mutex_);
+  return latest_;
+}
+
+Params EngineThread::CurrentParams() const {
+  std::lock_guard lock(mutex_);
+  return params_copy_;
+}
+
+void EngineThread::WaitIdle() {
+  std::unique_lock lock(mutex_);
+  idle_.wait(lock, [&] {
+    return commands_.empty() && paused_ && pending_steps_ == 0 && !republish_ && !run_until_;
+  });
+}
+
+void EngineThread::Apply(const EngineCommand& c) {
+  switch (c.kind) {
+    case EngineCommand::kPause:
+      paused_ = true;
+      break;
+    case EngineCommand::kResume:
+      paused_ = false;
+      break;
+    case EngineCommand::kStep:
+      ++pending_steps_;
+      break;
+    case EngineCommand::kRunUntil:
+      run_until_ = c.value;
+      paused_ = false;
+      break;
+    case EngineCommand::kReset:
+      solver_ = std::make_unique<Solver>(*c.params);
+      republish_ = true;
+      status_.error.clear();
+      run_until_.reset();
+      pending_steps_ = 0;
+      paused_ = true;
+      break;
+    case EngineCommand::kSetContactAngle:
+      for (int s = 0; s < 4; ++s)
+        if (c.side < 0 || c.side == s) solver_->SetContactAngle(s, c.value);
+      republish_ = true;
+      break;
+    case EngineCommand::kSetSurfaceTension:
+      solver_->SetSurfaceTension(c.value);
+      republish_ = true;
+      break;
+    case EngineCommand::kSetDamping:
+      solver_->SetDamping(c.value);
+      republish_ = true;
+      break;
+    case EngineCommand::kSetShearPeak:
+      solver_->SetShearPeak(c.value);
+      republish_ = true;
+      break;
+  }
+}
+
+void EngineThread::Publish(bool force) {
+  const auto now = Clock::now();
+  if (!force && now - last_publish_ < std::chrono::milliseconds(10)) return;
+  last_publish_ = now;
+  Snapshot snap = TakeSnapshot(*solver_);  // copied outside the lock, swapped in under it
+  Diagnostics d = Measure(*solver_);
+  std::lock_guard lock(mutex_);
+  latest_ = std::move(snap);
+  status_.diagnostics = std::move(d);
+  params_copy_ = solver_->params();
+}
+
+void EngineThread::Loop() {
+  auto window_start = Clock::now();
+  std::int64_t window_steps = 0;
+  for (;;) {
+    bool step_once = false, publish = false;
+    {
+      std::unique_lock lock(mutex_);
+      // Commands are applied here, between steps, in the order they were sent.
+      while (!commands_.empty()) {
+        Apply(commands_.front());
+        commands_.pop_front();
+      }
+      if (quit_) return;
+      const double t = solver_->state().time, t_end = solver_->params().t_end;
+      if (run_until_ && t >= *run_until_) {
+        run_until_.reset();
+        paused_ = true;
+        republish_ = true;
+      }
+      if (!paused_ && t >= t_end) {
+        run_until_.reset();  // a run until past the end ends at the end
+        paused_ = true;
+        republish_ = true;
+      }
+      status_.time = t;
+      status_.step = solver_->state().step;
+      status_.paused = paused_;
+      publish = republish_;
+      if (!publish) {
+        if (pending_steps_ > 0) {
+          --pending_steps_;
+          step_once = true;
+        } else if (paused_) {
+          idle_.notify_all();
+          wake_.wait(lock, [&] { return quit_ || !commands_.empty(); });
+          continue;
+        }
+      }
+    }
+    if (publish) {
+      Publish(true);
+      std::lock_guard lock(mutex_);
+      republish_ = false;
+      continue;
+    }
+    const double t_end = solver_->params().t_end;
+    const double stop = step_once ? solver_->state().time + t_end
+                                  : (run_until_ ? std::min(*run_until_, t_end) : t_end);
+    if (auto err = solver_->Step(stop)) {
+      std::lock_guard lock(mutex_);
+      status_.error = *err;
+      paused_ = true;
+    }
+    ++window_steps;
+    const double elapsed = std::chrono::duration<double>(Clock::now() - window_start).count();
+    if (elapsed >= 0.5) {
+      std::lock_guard lock(mutex_);
+      status_.steps_per_second = window_steps / elapsed;
+      window_start = Clock::now();
+      window_steps = 0;
+    }
+    if (step_once) {
+      std::lock_guard lock(mutex_);
+      republish_ = true;
+    } else if (publish_while_running_) {
+      Publish(false);
+    }
+  }
+}
+
+}  // namespace droplab

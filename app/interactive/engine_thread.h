@@ -1,0 +1,90 @@
+#pragma once
+// The engine in its own thread, for the interactive application: it steps the solver, applies
+// commands between steps (never inside one), and publishes snapshots and a status that other
+// threads copy under a short lock. Nothing crosses threads but values.
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "engine/diagnostics.h"
+#include "engine/snapshot.h"
+#include "engine/solver.h"
+
+namespace droplab {
+
+struct EngineCommand {
+  enum Kind {
+    kPause,
+    kResume,
+    kStep,
+    kRunUntil,
+    kReset,
+    kSetContactAngle,
+    kSetSurfaceTension,
+    kSetDamping,
+    kSetShearPeak
+  };
+  EngineCommand(Kind k, double v = 0, int s = -1, std::shared_ptr<const Params> p = nullptr)
+      : kind(k), value(v), side(s), params(std::move(p)) {}
+  Kind kind;
+  double value;                          // time for kRunUntil, degrees, N/m, 1/s, m/s
+  int side;                              // kSetContactAngle: a Side, or -1 for every wall
+  std::shared_ptr<const Params> params;  // kReset: the case to start again from
+};
+
+struct EngineStatus {
+  double time = 0;
+  std::int64_t step = 0;
+  bool paused = false;
+  double steps_per_second = 0;
+  std::string error;        // set once the run blew up; the engine then pauses
+  Diagnostics diagnostics;  // measured when the snapshot was published
+};
+
+class EngineThread {
+ public:
+  // Starts paused or running; it pauses by itself at time.end. With `publish_while_running`
+  // off, snapshots are published only when the engine pauses or single-steps (a lock-step
+  // caller needs no more, and the measuring costs a few ms).
+  EngineThread(Params params, bool start_paused, bool publish_while_running = true);
+  ~EngineThread();  // stops and joins
+
+  void Send(EngineCommand c);
+  EngineStatus Status() const;
+  // The newest snapshot (a copy); published after every step while paused or single-stepping,
+  // and at most every 10 ms of wall time while running.
+  Snapshot LatestSnapshot() const;
+  // Waits until the engine has applied every command sent so far and is paused.
+  void WaitIdle();
+  // The solver's parameters as the engine has them now (a copy).
+  Params CurrentParams() const;
+
+ private:
+  void Loop();
+  void Apply(const EngineCommand& c);
+  void Publish(bool force);
+
+  std::unique_ptr<Solver> solver_;  // touched only by the engine thread after start
+  mutable std::mutex mutex_;
+  std::condition_variable wake_, idle_;
+  std::deque<EngineCommand> commands_;
+  Snapshot latest_;
+  Params params_copy_;
+  EngineStatus status_;
+  bool paused_;
+  bool quit_ = false;
+  int pending_steps_ = 0;
+  bool republish_ = true;
+  bool publish_while_running_;  // the snapshot and status lag the solver: publish before idling
+  std::optional<double> run_until_;
+  std::chrono::steady_clock::time_point last_publish_{};
+  std::thread thread_;
+};
+
+}  // namespace droplab

@@ -1,0 +1,125 @@
+// The panels about what the frames show and where they go: View, Record, Plots.
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "app/interactive/panels.h"
+
+namespace droplab {
+namespace {
+
+std::string Capitalised(const char* name) {
+  std::string s = name;
+  if (!s.empty()) s[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(s[0])));
+  return s;
+}
+
+const char* OnOff(bool on) { return on ? "on" : "off"; }
+
+}  // namespace
+
+void Panels::ViewPanel(const EngineStatus& status) {
+  BeginWindow("View", false);
+  const char* mode = kColourModeNames[static_cast<int>(view_.mode)];
+  if (ImGui::BeginCombo("Mode", mode)) {
+    for (size_t k = 0; k < kColourModeNames.size(); ++k) {
+      if (ImGui::Selectable(kColourModeNames[k],
+                            static_cast<int>(k) == static_cast<int>(view_.mode))) {
+        view_.mode = static_cast<ColourMode>(k);
+        Log(std::string("mode ") + kColourModeNames[k]);
+      }
+      Track(kColourModeNames[k], kColourModeNames[k]);
+    }
+    ImGui::EndCombo();
+  }
+  Track("Mode", kColourModeNames[static_cast<int>(view_.mode)]);
+  const char* zooms[] = {"whole domain", "contact line"};
+  if (ImGui::BeginCombo("Zoom", zooms[zoom_])) {
+    for (int k = 0; k < 2; ++k) {
+      if (ImGui::Selectable(zooms[k], zoom_ == k)) zoom_ = k;
+      Track(zooms[k], zooms[k]);
+    }
+    ImGui::EndCombo();
+  }
+  Track("Zoom", zooms[zoom_]);
+  // The contact line: the right end of a drop's base, or where the meniscus meets the left
+  // wall; a window 16 kernel supports wide with the frame's aspect.
+  view_.zoom.reset();
+  if (zoom_ == 1) {
+    const Params& p = params_;
+    const double half_w = 8 * 2 * p.h(), half_h = half_w * view_.height / view_.width;
+    Vec2 at(NAN, NAN);
+    if (p.diagnostics == DiagnosticsKind::kDrop)
+      at = Vec2(
+          status.diagnostics.Get("centroid_x") + 0.5 * status.diagnostics.Get("contact_length"),
+          p.domain_min.y());
+    if (p.diagnostics == DiagnosticsKind::kMeniscus)
+      at = Vec2(p.domain_min.x(), p.meniscus_level + status.diagnostics.Get("rise_left"));
+    if (at.allFinite())
+      view_.zoom = WorldRect{at.x() - half_w, at.y() - half_h, at.x() + half_w, at.y() + half_h};
+  }
+  for (int k = 0; k < kOverlayCount; ++k) {
+    const std::string label = Capitalised(kOverlayNames[k]);
+    if (k % 3) ImGui::SameLine();
+    ImGui::Checkbox(label.c_str(), &view_.overlays[k]);
+    Track(label, OnOff(view_.overlays[k]));
+  }
+  ImGui::Checkbox("Panels in frames", &show_panels_);
+  Track("Panels in frames", OnOff(show_panels_));
+  ImGui::SameLine();
+  // Off by default: steps per second differ from run to run, and frames must not.
+  ImGui::Checkbox("Speed", &show_speed_);
+  Track("Speed", OnOff(show_speed_));
+  EndWindow(false);
+}
+
+void Panels::RecordPanel() {
+  BeginWindow("Record", true);
+  ImGui::BeginDisabled(recording_);  // settings hold still while a recording runs
+  ImGui::Checkbox("MP4", &record_.mp4);
+  Track("MP4", OnOff(record_.mp4));
+  ImGui::SameLine();
+  ImGui::Checkbox("PNG", &record_.png);
+  Track("PNG", OnOff(record_.png));
+  ImGui::SetNextItemWidth(180);
+  ImGui::InputText("Path", record_path_, sizeof record_path_, ImGuiInputTextFlags_AutoSelectAll);
+  record_.path = record_path_;
+  Track("Path", record_.path);
+  ImGui::SetNextItemWidth(180);
+  ImGui::SliderInt("Frame rate", &record_.fps, 1, 120, "%d fps");
+  Track("Frame rate", std::to_string(record_.fps));
+  ImGui::EndDisabled();
+  // Simulated time between frames, whether recording or not; the value as shown, not the
+  // float's binary tail, so frames land on round times.
+  ImGui::SetNextItemWidth(180);
+  if (ImGui::InputFloat("Frame interval (ms)", &frame_interval_ms_, 0, 0, "%.5f")) {
+    char shown[32];
+    std::snprintf(shown, sizeof shown, "%.5f", frame_interval_ms_);
+    if (std::atof(shown) > 0) frame_interval_ = std::atof(shown) * 1e-3;
+  }
+  char shown[32];
+  std::snprintf(shown, sizeof shown, "%.6g", frame_interval_ * 1e3);
+  Track("Frame interval (ms)", shown);
+  if (!recording_) {
+    if (ImGui::Button("Record")) record_request_ = true;
+    Track("Record", "");
+    ImGui::SameLine();
+    ImGui::TextUnformatted(record_error_.empty() ? "not recording" : record_error_.c_str());
+  } else {
+    if (ImGui::Button("Stop recording")) record_request_ = false;
+    Track("Stop recording", "");
+    ImGui::SameLine();
+    ImGui::Text("%lld frames", recorded_frames_);
+  }
+  EndWindow(true);
+}
+
+void Panels::PlotsPanel(const Diagnostics& reference) {
+  BeginWindow("Plots", true);
+  plots_.Draw(reference,
+              [this](const std::string& label, const std::string& value) { Track(label, value); });
+  EndWindow(true);
+}
+
+}  // namespace droplab

@@ -1,0 +1,537 @@
+#include "app/interactive/session.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "app/case/case_file.h"
+#include "app/interactive/engine_thread.h"
+#include "app/interactive/panels.h"
+#include "app/interactive/session_script.h"
+#include "engine/reference.h"
+#include "render/font.h"
+#include "render/frame_renderer.h"
+#include "video/mp4_writer.h"
+#include "video/png_writer.h"
+
+namespace droplab {
+namespace {
+
+constexpr int kEnterKey = 13;
+
+struct Input {  // one frame of synthetic input
+  ImVec2 pos{-1, -1};
+  bool down = false, ctrl = false, enter = false;
+  std::string chars;
+  static Input At(ImVec2 p, bool down = false, bool ctrl = false) {
+    Input in;
+    in.pos = p;
+    in.down = down;
+    in.ctrl = ctrl;
+    return in;
+  }
+};
+
+class Session {
+ public:
+  Session(std::string file, int width, int height, std::string out,
+          std::vector<std::string> overrides)
+      : file_(std::move(file)),
+        out_(std::move(out)),
+        command_line_overrides_(std::move(overrides)) {
+    view_.width = width;
+    view_.height = height;
+    view_.overlays[kOverlayInterface] = view_.overlays[kOverlayCaption] = true;
+  }
+  ~Session() {
+    if (mp4_) mp4_->Close();
+    if (png_) png_->Finish();
+    if (ImGui::GetCurrentContext()) ImGui::DestroyContext();
+  }
+
+  void Run(const std::vector<ScriptLine>& lines) {
+    std::string error;
+    renderer_ = FrameRenderer::Create(view_.width, view_.height, &error);
+    if (!renderer_) throw ScriptError("renderer: " + error);
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;
+    io.DeltaTime = 1.0f / 30;
+    io.DisplaySize = ImVec2(static_cast<float>(view_.width), static_cast<float>(view_.height));
+    io.KeyMap[ImGuiKey_Enter] = kEnterKey;
+    ImGui::StyleColorsDark();
+    if (std::filesystem::exists(Font::kDefaultPath))
+      io.Fonts->AddFontFromFileTTF(Font::kDefaultPath, 15.0f);
+    unsigned char* pixels = nullptr;
+    int w = 0, h = 0;
+    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);  // built before the first frame
+    for (const ScriptLine& l : lines) {
+      line_ = l.number;
+      if (Execute(l.words)) break;
+    }
+  }
+
+ private:
+  [[noreturn]] void Fail(const std::string& what) const {
+    throw ScriptError(file_ + ":" + std::to_string(line_) + ": " + what);
+  }
+
+  const WidgetInfo& Widget(const std::string& label) const {
+    const auto it = panels_->widgets().find(label);
+    if (it == panels_->widgets().end()) Fail("no widget \"" + label + "\" on screen");
+    const WidgetInfo& w = it->second;
+    if (w.min.x < 0 || w.min.y < 0 || w.max.x > view_.width || w.max.y > view_.height)
+      Fail("widget \"" + label + "\" lies outside the " + std::to_string(view_.width) + "x" +
+           std::to_string(view_.height) +
+           " frame: the panels need a larger --size (1280x720 holds them all)");
+    return w;
+  }
+
+  ImVec2 Centre(const std::string& label) const {
+    const WidgetInfo& w = Widget(label);
+    return ImVec2(std::floor(0.5f * (w.min.x + w.max.x)), std::floor(0.5f * (w.min.y + w.max.y)));
+  }
+
+  void Click(const std::string& label, bool ctrl = false) {
+    const ImVec2 c = Centre(label);
+    Frame(Input::At(c));
+    Frame(Input::At(c, true, ctrl));
+    Frame(Input::At(c, false, ctrl));
+  }
+
+  // A slider is ctrl-clicked (it becomes a text field, all selected); a text field is clicked
+  // (it selects all on focus). Then VALUE is typed and Enter pressed.
+  void TypeInto(const std::string& label, const std::string& text) {
+    Click(label, /*ctrl=*/Widget(label).slider);
+    Input type;
+    type.chars = text;
+    Frame(type);
+    Input enter;
+    enter.enter = true;
+    Frame(enter);
+    Frame({});
+  }
+
+  // Where on a slider's frame the grab sits for value v: ImGui's slider keeps a 2-pixel
+  // padding and half a grab at each end.
+  static float SliderX(const WidgetInfo& w, double v) {
+    const float grab = ImGui::GetStyle().GrabMinSize, usable = w.frame_x1 - w.frame_x0 - 4 - grab;
+    const double t = std::clamp((v - w.v_min) / (w.v_max - w.v_min), 0.0, 1.0);
+    return static_cast<float>(w.frame_x0 + 2 + 0.5 * grab + t * usable);
+  }
+
+  // Press on the slider's grab, move the mouse to the value over a few frames (the value
+  // follows, and so does the engine), correct by what the slider shows, release. A value
+  // between two pixels' values stays out of reach, as it would for a person.
+  void Drag(const std::string& label, double target) {
+    const WidgetInfo start = Widget(label);
+    if (!start.slider) Fail("\"" + label + "\" is not a slider");
+    const float y = std::floor(0.5f * (start.min.y + start.max.y));
+    float x = SliderX(start, std::atof(start.value.c_str()));
+    Frame(Input::At(ImVec2(x, y)));
+    Frame(Input::At(ImVec2(x, y), true));
+    const float x1 = SliderX(start, target);
+    constexpr int kMoves = 8;
+    for (int k = 1; k <= kMoves; ++k) Frame(Input::At(ImVec2(x + (x1 - x) * k / kMoves, y), true));
+    x = x1;
+    // ImGui puts the mouse on whole pixels, so the correction moves by whole pixels.
+    const double per_pixel = (start.v_max - start.v_min) /
+                             (start.frame_x1 - start.frame_x0 - 4 - ImGui::GetStyle().GrabMinSize);
+    for (int k = 0; k < 6; ++k) {
+      const double shown = std::atof(Widget(label).value.c_str());
+      if (std::abs(shown - target) <= 1e-6 * std::max(1.0, std::abs(target))) break;
+      const double pixels = std::round((target - shown) / per_pixel);
+      x = std::floor(x) + static_cast<float>(pixels != 0 ? pixels : (target > shown ? 1 : -1));
+      Frame(Input::At(ImVec2(x, y), true));
+    }
+    Frame(Input::At(ImVec2(x, y)));
+    Frame({});
+  }
+
+  // Returns true on quit. The line's form was checked by ParseScript (session_script.h).
+  bool Execute(const std::vector<std::string>& w) {
+    const std::string& cmd = w[0];
+    if (cmd == "load") {
+      // The command line's --set overrides come after the script's, so they win.
+      std::vector<std::string> overrides(w.begin() + 2, w.end());
+      overrides.insert(overrides.end(), command_line_overrides_.begin(),
+                       command_line_overrides_.end());
+      Load(w[1], overrides);
+    } else if (cmd == "click") {
+      Click(w[1]);
+      Frame({});
+    } else if (cmd == "set") {
+      TypeInto(w[1], w[2]);
+    } else if (cmd == "drag") {
+      Drag(w[1], std::strtod(w[2].c_str(), nullptr));
+    } else if (cmd == "select") {
+      Click(w[1]);
+      Frame({});
+      Click(w[2]);
+      Frame({});
+    } else if (cmd == "wait") {
+      Wait(w[1]);
+    } else if (cmd == "screenshot") {
+      Screenshot(w[1], w.size() == 3 ? w[2] : "");
+    } else if (cmd == "record") {
+      if (w[1] == "start") {
+        RecordStart(w[2]);
+      } else {
+        if (!recording()) Fail("record stop without record start");
+        Click("Stop recording");
+        Frame({});
+      }
+    } else if (cmd == "expect") {
+      Expect(w);
+    } else if (cmd == "mark") {
+      const EngineStatus s = engine_->Status();
+      marked_time_ = s.time;
+      marked_step_ = static_cast<double>(s.step);
+    } else if (cmd == "show") {
+      if (Widget("Panels in frames").value != w[2]) Click("Panels in frames");
+      Frame({});
+    } else if (cmd == "quit") {
+      return true;
+    }
+    return false;
+  }
+
+  std::string Output(const std::string& name) const {
+    const std::filesystem::path p = std::filesystem::path(out_) / name;
+    std::error_code ec;
+    std::filesystem::create_directories(p.parent_path(), ec);
+    return p.string();
+  }
+
+  void Load(const std::string& name, const std::vector<std::string>& overrides) {
+    std::string path = name;
+    if (!std::filesystem::exists(path) && std::filesystem::exists("cases/" + name + ".toml"))
+      path = "cases/" + name + ".toml";
+    Case c;
+    try {
+      c = LoadCase(path, overrides);
+    } catch (const CaseError& e) {
+      Fail(e.what());
+    }
+    t_end_ = c.params.t_end;
+    if (!engine_) {
+      engine_ = std::make_unique<EngineThread>(c.params, /*start_paused=*/true,
+                                               /*publish_while_running=*/false);
+      panels_ = std::make_unique<Panels>(*engine_, view_);
+    } else {
+      engine_->Send({EngineCommand::kReset, 0, -1, std::make_shared<Params>(c.params)});
+    }
+    panels_->ResetTo(path, overrides, c.params);
+    panels_->Log("loaded " + path);
+    view_.case_name = c.name;
+    engine_->WaitIdle();
+    n_main_ = 0;
+    const Snapshot s = engine_->LatestSnapshot();
+    for (int i = 0; i < s.n_fluid; ++i) n_main_ += s.phase[i] == c.params.main_phase;
+    Frame({});
+    Frame({});  // auto-sized windows appear on their second frame
+  }
+
+  void Wait(const std::string& what) {
+    if (what.rfind("frames=", 0) == 0) {
+      const long n = std::strtol(what.c_str() + 7, nullptr, 10);
+      for (int k = 0; k < n; ++k) Frame({});
+    } else if (what.rfind("t=", 0) == 0) {
+      const double t = std::atof(what.c_str() + 2);
+      if (t > t_end_ + 1e-12)
+        Fail("wait " + what + " is past the case's time.end, " + std::to_string(t_end_) + " s");
+      if (!panels_->playing())
+        Fail("wait " + what + " while paused would never end: click \"Play\" first");
+      while (engine_->Status().time < t - 1e-12) {
+        if (!engine_->Status().error.empty()) Fail("the run blew up: " + engine_->Status().error);
+        Frame({});
+      }
+    } else if (what == "steady") {
+      if (!panels_->playing())
+        Fail("wait steady while paused would never end: click \"Play\" first");
+      std::deque<double> recent;
+      for (int k = 0; k < 20000; ++k) {
+        Frame({});
+        const Diagnostics& d = engine_->Status().diagnostics;
+        if (d.values.empty()) continue;
+        recent.push_back(d.values.front());
+        if (recent.size() > 20) recent.pop_front();
+        if (recent.size() == 20 &&
+            std::abs(recent.back() - recent.front()) <= 1e-3 * std::abs(recent.back()))
+          return;
+      }
+      Fail("the diagnostics did not settle");
+    }
+  }
+
+  // The value an expectation names: `time`, `step`, `engine.contact_angle`,
+  // `engine.surface_tension`, `engine.damping`, `engine.dx`, `engine.shear_peak`, a diagnostic of
+  // the case, or else a widget's shown value.
+  bool EngineValue(const std::string& name, double& v) const {
+    const EngineStatus s = engine_->Status();
+    const Params p = engine_->CurrentParams();
+    if (name == "time")
+      v = s.time;
+    else if (name == "step")
+      v = static_cast<double>(s.step);
+    else if (name == "engine.contact_angle")
+      v = p.ShownContactAngle();
+    else if (name == "engine.surface_tension")
+      v = p.sigma;
+    else if (name == "engine.damping")
+      v = p.damping_rate;
+    else if (name == "engine.dx")
+      v = p.dx;
+    else if (name == "engine.shear_peak" && !p.events.empty())
+      v = p.events.front().peak_speed;
+    else if (std::isfinite(s.diagnostics.Get(name)))
+      v = s.diagnostics.Get(name);
+    else
+      return false;
+    return true;
+  }
+
+  void Expect(const std::vector<std::string>& w) {
+    const std::string& name = w[1];
+    const std::string& op = w[2];
+    double got = 0, want = 0;
+    std::string shown;
+    if (EngineValue(name, got)) {
+      shown = std::to_string(got);
+    } else {
+      shown = Widget(name).value;
+      if (!(std::istringstream(shown) >> got)) {
+        if (op != "==") Fail("only == compares text");
+        if (shown != w[3]) Fail("expected \"" + name + "\" == " + w[3] + ", it is " + shown);
+        return;
+      }
+    }
+    if (w[3] == "mark") {
+      if (name == "time")
+        want = marked_time_;
+      else if (name == "step")
+        want = marked_step_;
+      else
+        Fail("mark holds only time and step");
+    } else if (!(std::istringstream(w[3]) >> want)) {
+      Fail("expected a number after " + op + ", got " + w[3]);
+    }
+    const double tol = 1e-9 * std::max(1.0, std::abs(want));
+    bool ok = false;
+    if (op == "==")
+      ok = std::abs(got - want) <= tol;
+    else if (op == "<")
+      ok = got < want;
+    else if (op == ">")
+      ok = got > want;
+    else if (op == "<=")
+      ok = got <= want;
+    else if (op == ">=")
+      ok = got >= want;
+    else
+      Fail("unknown comparison " + op + "; expected ==, <, >, <= or >=");
+    if (!ok) Fail("expected " + name + " " + op + " " + w[3] + ", it is " + shown);
+  }
+
+  // The current frame, or the same view of the same snapshot drawn again at another size
+  // (without the panels, which are laid out for the session's frame): small stills for
+  // regression checks.
+  void Screenshot(const std::string& name, const std::string& size) {
+    const droplab::Frame* shot = &frame_;
+    droplab::Frame resized;
+    if (!size.empty()) {
+      int width = 0, height = 0;
+      ParseScreenshotSize(size, width, height);
+      auto& renderer = small_renderers_[{width, height}];
+      if (!renderer) {
+        std::string error;
+        renderer = FrameRenderer::Create(width, height, &error);
+        if (!renderer) Fail("renderer: " + error);
+      }
+      View v = view_;
+      v.width = width;
+      v.height = height;
+      resized = renderer->Render(snapshot_, v, nullptr);
+      shot = &resized;
+    }
+    const std::string path = Output(name);
+    if (!WritePng(path, shot->width, shot->height, shot->rgba)) Fail("cannot write " + path);
+    panels_->Log("screenshot " + name);
+  }
+
+  bool recording() const { return mp4_ || png_; }
+
+  // Drives the Record panel as a person would: MP4 for a FILE ending in .mp4, else a folder of
+  // PNG frames; the path typed in; Record clicked.
+  void RecordStart(const std::string& file) {
+    if (recording()) Fail("record start while recording: record stop first");
+    const bool mp4 = file.size() > 4 && file.compare(file.size() - 4, 4, ".mp4") == 0;
+    if (Widget("MP4").value != (mp4 ? "on" : "off")) Click("MP4");
+    if (Widget("PNG").value != (mp4 ? "off" : "on")) Click("PNG");
+    TypeInto("Path", mp4 ? file.substr(0, file.size() - 4) : file);
+    Click("Record");
+    Frame({});
+    if (!recording()) Fail("recording did not start: " + record_error_);
+  }
+
+  void StartRecording() {
+    const RecordSettings& r = panels_->record_settings();
+    std::string base = r.path;
+    if (base.size() > 4 && base.compare(base.size() - 4, 4, ".mp4") == 0)
+      base.resize(base.size() - 4);
+    record_error_.clear();
+    if (base.empty() || (!r.mp4 && !r.png)) {
+      record_error_ = base.empty() ? "Path is empty" : "choose MP4 or PNG";
+    } else {
+      if (r.mp4) {
+        mp4_ = Mp4Writer::Open(Output(base + ".mp4"), view_.width, view_.height, r.fps,
+                               &record_error_);
+      }
+      if (r.png && record_error_.empty()) {
+        std::error_code ec;
+        std::filesystem::create_directories(Output(base), ec);
+        if (ec)
+          record_error_ = "cannot make " + Output(base) + ": " + ec.message();
+        else
+          png_ = std::make_unique<PngSequenceWriter>(Output(base), 1);
+      }
+      if (!record_error_.empty()) StopRecording();
+    }
+    png_frames_ = 0;
+    panels_->SetRecording(recording(), 0, record_error_);
+  }
+
+  void StopRecording() {
+    const long long frames = mp4_ ? mp4_->frames() : png_frames_;
+    if (mp4_ && !mp4_->Close()) record_error_ = "the MP4 could not be finished";
+    if (png_ && !png_->Finish()) record_error_ = "a PNG frame could not be written";
+    mp4_.reset();
+    png_.reset();
+    panels_->SetRecording(false, frames, record_error_);
+  }
+
+  void Frame(const Input& in) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = in.pos;
+    io.MouseDown[0] = in.down;
+    io.KeyCtrl = in.ctrl;
+    io.KeysDown[kEnterKey] = in.enter;
+    if (!in.chars.empty()) io.AddInputCharactersUTF8(in.chars.c_str());
+    ImGui::NewFrame();
+    const EngineStatus status = engine_->Status();
+    // The reference follows the parameters as the panels change them.
+    panels_->Draw(status, ReferenceAnswers(engine_->CurrentParams(), n_main_));
+    ImGui::Render();
+    if (const auto request = panels_->TakeRecordRequest()) {
+      if (*request)
+        StartRecording();
+      else
+        StopRecording();
+    }
+    if (panels_->playing())
+      engine_->Send({EngineCommand::kRunUntil, panels_->NextFrameTime(status.time)});
+    const auto wait_start = std::chrono::steady_clock::now();
+    engine_->WaitIdle();
+    engine_seconds_ +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wait_start).count();
+    snapshot_ = engine_->LatestSnapshot();
+    const Params p = engine_->CurrentParams();
+    view_.contact_angle_deg = p.ShownContactAngle();
+    frame_ = renderer_->Render(snapshot_, view_,
+                               panels_->show_panels() ? ImGui::GetDrawData() : nullptr);
+    ++frames_;
+    if (mp4_) mp4_->Write(frame_.rgba);
+    if (png_) png_->Write(png_frames_++, frame_.width, frame_.height, frame_.rgba);
+    if (recording()) panels_->SetRecording(true, mp4_ ? mp4_->frames() : png_frames_);
+  }
+
+ public:
+  // What the session cost (for the benchmark): frames, engine steps, wall time, and of it the
+  // time the engine was stepping (the rest is panels, drawing and encoding: lock-step).
+  void PrintSummary(double seconds) const {
+    const long long steps = engine_ ? engine_->Status().step : 0;
+    std::fprintf(
+        stderr,
+        "session: %lld frames, %lld steps in %.2f s: %.1f steps/s; engine stepping %.2f s\n",
+        frames_, steps, seconds, steps / std::max(seconds, 1e-9), engine_seconds_);
+  }
+
+ private:
+  std::string file_, out_;
+  std::vector<std::string> command_line_overrides_;  // --set, applied to every load
+  int line_ = 0;
+  View view_;
+  double t_end_ = 0;
+  long long frames_ = 0, png_frames_ = 0;
+  double engine_seconds_ = 0;
+  std::string record_error_;
+  int n_main_ = 0;
+  double marked_time_ = 0, marked_step_ = 0;
+  std::unique_ptr<FrameRenderer> renderer_;
+  std::map<std::pair<int, int>, std::unique_ptr<FrameRenderer>> small_renderers_;
+  Snapshot snapshot_;  // the one the current frame shows
+  std::unique_ptr<EngineThread> engine_;
+  std::unique_ptr<Panels> panels_;
+  std::unique_ptr<Mp4Writer> mp4_;
+  std::unique_ptr<PngSequenceWriter> png_;
+  droplab::Frame frame_;
+};
+
+}  // namespace
+
+int SessionCommand(int argc, char** argv) {
+  std::string script, out = "out/session";
+  std::vector<std::string> overrides;
+  int width = 1280, height = 720;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--out" && i + 1 < argc) {
+      out = argv[++i];
+    } else if (a == "--set" && i + 1 < argc) {
+      overrides.push_back(argv[++i]);
+    } else if (a == "--size" && i + 1 < argc) {
+      if (std::sscanf(argv[++i], "%dx%d", &width, &height) != 2 || width < 2 || height < 2 ||
+          width > 8192 || height > 8192 || width % 2 || height % 2) {
+        std::fprintf(stderr, "droplab: --size: expected WxH, even, 2 to 8192\n");
+        return 1;
+      }
+    } else if (script.empty() && a.rfind("--", 0) != 0) {
+      script = a;
+    } else {
+      std::fprintf(stderr, "droplab: session: unexpected argument %s\n", a.c_str());
+      return 1;
+    }
+  }
+  if (script.empty()) {
+    std::fprintf(
+        stderr,
+        "droplab: session: which script? e.g. droplab session cases/sessions/teaching.session\n");
+    return 1;
+  }
+  try {
+    std::ifstream in(script);
+    if (!in) throw ScriptError(script + ": cannot open the script");
+    const std::vector<ScriptLine> lines = ParseScript(in, script);
+    Session session(script, width, height, out, overrides);
+    const auto start = std::chrono::steady_clock::now();
+    session.Run(lines);
+    session.PrintSummary(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "droplab: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace droplab

@@ -1,0 +1,132 @@
+// `droplab run`: the same bytes on 1 and 2 threads, a restart that continues, a blow-up that
+// stops with its time and step and leaves valid files, an equilibrium that says which rows it
+// could not use.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/case/outputs.h"
+#include "app/case/run_case.h"
+#include "support/capture.h"
+#include "support/test_paths.h"
+
+namespace droplab {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path Fresh(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("droplab_run_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+int RunWetting(const std::string& out, int threads, std::vector<std::string> sets,
+               std::string restart = "") {
+  RunOptions opt;
+  opt.case_path = test::CasePath("wetting");
+  opt.overrides = std::move(sets);
+  opt.out_dir = out;
+  opt.threads = threads;
+  opt.restart = std::move(restart);
+  opt.progress = false;
+  return RunCase(opt);
+}
+
+TEST(Run, OneAndTwoThreadsWriteTheSameBytes) {
+  const fs::path a = Fresh("t1"), b = Fresh("t2");
+  const std::vector<std::string> sets = {"time.end=30e-6", "time.output_interval=2e-6"};
+  ASSERT_EQ(RunWetting(a.string(), 1, sets), 0);
+  ASSERT_EQ(RunWetting(b.string(), 2, sets), 0);
+  const std::string sa = Slurp(a / "series.csv");
+  EXPECT_GT(std::count(sa.begin(), sa.end(), '\n'), 15);
+  EXPECT_EQ(sa, Slurp(b / "series.csv"));
+  EXPECT_EQ(Slurp(a / "state.csv"), Slurp(b / "state.csv"));
+}
+
+// Row k is at k * time.output_interval, however the interval rounds in binary.
+TEST(Run, OneRowPerOutputIntervalAtExactlyKTimesIt) {
+  const fs::path out = Fresh("rows");
+  ASSERT_EQ(RunWetting(out.string(), 2, {"time.end=1e-5", "time.output_interval=1e-6"}), 0);
+  std::istringstream in(Slurp(out / "series.csv"));
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<double> t;
+  while (std::getline(in, line)) t.push_back(std::stod(line.substr(0, line.find(','))));
+  ASSERT_EQ(t.size(), 11u);
+  for (size_t k = 0; k < t.size(); ++k) EXPECT_NEAR(t[k], k * 1e-6, 1e-18) << "row " << k;
+}
+
+TEST(Run, RestartContinuesBitForBit) {
+  const fs::path whole = Fresh("whole"), first = Fresh("first"), second = Fresh("second");
+  ASSERT_EQ(RunWetting(whole.string(), 2, {"time.end=20e-6", "time.output_interval=10e-6"}), 0);
+  ASSERT_EQ(RunWetting(first.string(), 2, {"time.end=10e-6", "time.output_interval=10e-6"}), 0);
+  ASSERT_EQ(RunWetting(second.string(), 2, {"time.end=20e-6", "time.output_interval=10e-6"},
+                       (first / "state.csv").string()),
+            0);
+  EXPECT_EQ(Slurp(whole / "state.csv"), Slurp(second / "state.csv"));
+  const std::string state = Slurp(whole / "state.csv");
+  EXPECT_EQ(std::count(state.begin(), state.end(), '\n'),
+            4 + 5100);  // 3 comment lines, header, rows
+}
+
+TEST(Run, BlowUpStopsWithTimeAndStepAndLeavesValidFiles) {
+  // c0 = 2 m/s is far too soft for the wetting start: the density error passes 10 %.
+  const fs::path out = Fresh("blowup");
+  const test::Captured r = test::Capture([&] {
+    return RunWetting(out.string(), 2,
+                      {"eos.sound_speed=2", "time.end=0.1e-3", "time.output_interval=1e-6"});
+  });
+  const std::string& err = r.err;
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(err.find("blew up"), std::string::npos) << err;
+  EXPECT_NE(err.find("at t = "), std::string::npos) << err;
+  EXPECT_NE(err.find(", step "), std::string::npos) << err;
+  const std::string summary = Slurp(out / "summary.json");
+  EXPECT_NE(summary.find("\"status\": \"blew_up\""), std::string::npos);
+  const std::string series = Slurp(out / "series.csv");
+  ASSERT_FALSE(series.empty());
+  EXPECT_EQ(series.back(), '\n');  // every row complete
+  EXPECT_FALSE(fs::exists(out / "state.csv"));
+}
+
+TEST(Run, EquilibriumLeavesOutAndCountsUndefinedRows) {
+  Series series;
+  const double nan = std::nan("");
+  const double rise[] = {9.0, 1.0, nan, 3.0, nan};  // the first row is before the window
+  for (int r = 0; r < 5; ++r) {
+    series.t.push_back(r);
+    series.rows.push_back({{"rise_left", "level_centre"}, {rise[r], 2.0}});
+  }
+  const Series::Window w = series.MeanFrom(1.0);
+  EXPECT_EQ(w.rows, 4);
+  EXPECT_DOUBLE_EQ(w.mean.Get("rise_left"), 2.0);
+  EXPECT_DOUBLE_EQ(w.mean.Get("level_centre"), 2.0);
+  ASSERT_EQ(w.undefined.names.size(), 1u);
+  EXPECT_EQ(w.undefined.names[0], "rise_left");
+  EXPECT_EQ(w.undefined.values[0], 2.0);
+
+  RunSummary s;
+  s.equilibrium = w;
+  const fs::path out = Fresh("undefined");
+  fs::create_directories(out);
+  WriteSummary((out / "summary.json").string(), s);
+  const std::string json = Slurp(out / "summary.json");
+  EXPECT_NE(json.find("\"rows\": 4"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"equilibrium_undefined_rows\": {\n    \"rise_left\": 2\n  }"),
+            std::string::npos)
+      << json;
+}
+
+}  // namespace
+}  // namespace droplab
