@@ -2,6 +2,7 @@
 // What is fixed for a run (the case), as opposed to State, which evolves. Filled and validated by
 // the case loader (app/); the engine only asserts what the loader guarantees. SI units throughout.
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -20,8 +21,8 @@ inline constexpr std::array<const char*, 4> kSideNames = {"left", "right", "bott
 
 struct WallSpec {
   bool present = false;
-  int layers = 0;                  // rows of dummy particles, each dx thick
-  double contact_angle_deg = 90;   // static angle through the main phase
+  int layers = 0;                 // rows of dummy particles, each dx thick
+  double contact_angle_deg = 90;  // static angle through the main phase
 };
 
 enum class Shape { kRectangle, kCircle, kEllipse };
@@ -77,8 +78,8 @@ struct Params {
   // smaller than the acoustic noise the particles are pushed apart, not together (momentum.h).
   double background_pressure = 0;
   Vec2 gravity = Vec2::Zero();
-  double damping_rate = 0;   // 1/s; a drag -rate * v that speeds the approach to equilibrium
-  double damping_until = 0;  // s; damping acts while t < damping_until
+  double damping_rate = 0;  // 1/s; a drag -rate * v that speeds the approach to equilibrium
+  double damping_until = std::numeric_limits<double>::infinity();  // s; acts while t < until
 
   double t_end = 0;
   double output_interval = 0;
@@ -86,13 +87,14 @@ struct Params {
   std::vector<ShearEvent> events;
 
   DiagnosticsKind diagnostics = DiagnosticsKind::kNone;
-  double meniscus_level = 0;        // initial interface height for the meniscus diagnostics, m
+  double meniscus_level = 0;          // initial interface height for the meniscus diagnostics, m
   double equilibrium_fraction = 0.2;  // the last part of the run averaged as "equilibrium"
 
   double h() const { return h_over_dx * dx; }
   // The angle a caption or panel shows: the floor's where there is one, else the left wall's.
   double ShownContactAngle() const {
-    return walls[kBottom].present ? walls[kBottom].contact_angle_deg : walls[kLeft].contact_angle_deg;
+    return walls[kBottom].present ? walls[kBottom].contact_angle_deg
+                                  : walls[kLeft].contact_angle_deg;
   }
   // One Tait stiffness for all phases, the stiffest, so pressure is continuous at the interface.
   double TaitB() const;

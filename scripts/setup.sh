@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(cmake g++ make pkg-config clang libclang-rt-14-dev libeigen3-dev libtomlplusplus-dev libgtest-dev libbenchmark-dev
+packages=(cmake g++ make pkg-config clang libclang-rt-14-dev libeigen3-dev libtomlplusplus-dev libcli11-dev libgtest-dev libbenchmark-dev
   libosmesa6-dev libstb-dev libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   libimgui-dev fonts-dejavu-core)
 missing=()

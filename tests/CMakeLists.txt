@@ -31,12 +31,12 @@ droplab_test(engine_case_tests engine/tank_test.cpp engine/wetting_test.cpp engi
 droplab_test(case_tests case/case_file_test.cpp case/state_file_test.cpp case/run_test.cpp
   LIBS droplab_case droplab_engine)
 
-droplab_test(interactive_tests interactive/session_script_test.cpp
+droplab_test(interactive_tests interactive/session_script_test.cpp interactive/panels_test.cpp
   interactive/engine_thread_test.cpp interactive/session_test.cpp LIBS droplab_interactive)
 target_link_libraries(interactive_tests PRIVATE PkgConfig::STB PkgConfig::AVCODEC PkgConfig::AVFORMAT
   PkgConfig::AVUTIL)
 
-droplab_test(cli_tests cli/check_test.cpp cli/record_test.cpp cli/compare_test.cpp
+droplab_test(cli_tests cli/check_test.cpp cli/record_test.cpp cli/compare_test.cpp cli/help_test.cpp
   LIBS droplab_cli PkgConfig::AVCODEC PkgConfig::AVFORMAT PkgConfig::AVUTIL PkgConfig::STB)
 # The interrupt test runs the real program in a child process.
 target_compile_definitions(cli_tests PRIVATE DROPLAB_BIN="$<TARGET_FILE:droplab>")
@@ -46,4 +46,4 @@ droplab_test(render_tests render/renderer_test.cpp render/video_test.cpp
   LIBS droplab_render droplab_video PkgConfig::STB PkgConfig::AVCODEC PkgConfig::AVFORMAT
   PkgConfig::AVUTIL)
 # Golden frames (golden/README.md): the sessions replayed and compared with the PNGs.
-droplab_test(golden_tests golden/golden_test.cpp LIBS droplab_interactive)
+droplab_test(golden_tests golden/golden_test.cpp LIBS droplab_cli)

@@ -2,6 +2,7 @@
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -47,75 +48,11 @@ std::string Show(const toml::node& n) {
   return o.str();
 }
 
-// Reads keys of one table, knowing its dotted path for messages.
-class TableReader {
- public:
-  TableReader(const std::string& file, const toml::table* t, std::string path)
-      : file_(file), t_(t), path_(std::move(path)) {}
-
-  bool Has(const char* key) const { return t_ != nullptr && t_->contains(key); }
-  std::string Key(const char* key) const { return path_.empty() ? key : path_ + "." + key; }
-  const toml::node* Node(const char* key) const { return t_ ? t_->get(key) : nullptr; }
-  const toml::table* table() const { return t_; }
-
-  double Number(const char* key, std::optional<double> fallback = std::nullopt) const {
-    const toml::node* n = Node(key);
-    if (n == nullptr) {
-      if (fallback) return *fallback;
-      Fail(file_, t_, Key(key), "missing; expected a number");
-    }
-    if (!n->is_number()) Fail(file_, n, Key(key), "expected a number, got " + Show(*n));
-    const double v = *n->value<double>();
-    if (!std::isfinite(v)) Fail(file_, n, Key(key), "expected a finite number, got " + Show(*n));
-    return v;
-  }
-  double Positive(const char* key, const char* unit) const {
-    const double v = Number(key);
-    if (!(v > 0))
-      Fail(file_, Node(key), Key(key),
-           std::string("expected a positive number (") + unit + "), got " + Show(*Node(key)));
-    return v;
-  }
-  double Angle(const char* key, std::optional<double> fallback = std::nullopt) const {
-    const double v = Number(key, fallback);
-    if (Node(key) && !(v > 0 && v < 180))
-      Fail(file_, Node(key), Key(key),
-           "expected an angle in degrees inside (0, 180), got " + Show(*Node(key)));
-    return v;
-  }
-  long Integer(const char* key) const {
-    const toml::node* n = Node(key);
-    if (n == nullptr) Fail(file_, t_, Key(key), "missing; expected a whole number");
-    if (!n->is_integer()) Fail(file_, n, Key(key), "expected a whole number, got " + Show(*n));
-    return static_cast<long>(*n->value<int64_t>());
-  }
-  bool Bool(const char* key, bool fallback) const {
-    const toml::node* n = Node(key);
-    if (n == nullptr) return fallback;
-    if (!n->is_boolean()) Fail(file_, n, Key(key), "expected true or false, got " + Show(*n));
-    return *n->value<bool>();
-  }
-  std::string String(const char* key, std::optional<std::string> fallback = std::nullopt) const {
-    const toml::node* n = Node(key);
-    if (n == nullptr) {
-      if (fallback) return *fallback;
-      Fail(file_, t_, Key(key), "missing; expected a string");
-    }
-    if (!n->is_string()) Fail(file_, n, Key(key), "expected a string, got " + Show(*n));
-    return *n->value<std::string>();
-  }
-
- private:
-  const std::string& file_;
-  const toml::table* t_;
-  std::string path_;
-};
-
 // Known table paths and keys, derived from the parameter table.
 void CheckKnownKeys(const std::string& file, const toml::table& t, const std::string& path) {
   static const std::set<std::string> known = [] {
     std::set<std::string> s;
-    for (const KeySpec& k : CaseKeys()) {
+    for (const Key& k : CaseKeys()) {
       std::string p = k.path;
       s.insert(p);
       for (size_t dot = p.find('.'); dot != std::string::npos; dot = p.find('.', dot + 1))
@@ -138,7 +75,7 @@ void CheckKnownKeys(const std::string& file, const toml::table& t, const std::st
     if (!known.count(p)) {
       std::string hint;
       const std::string prefix = path.empty() ? "" : path + ".";
-      for (const KeySpec& k : CaseKeys())
+      for (const Key& k : CaseKeys())
         if (k.path.rfind(prefix, 0) == 0 && k.path.find('.', prefix.size()) == std::string::npos)
           hint += (hint.empty() ? "" : ", ") + k.path.substr(prefix.size());
       Fail(file, &node, p,
@@ -191,13 +128,140 @@ void ApplyOverride(toml::table& root, const std::string& text) {
   g_set_sources[t->get(parts.back())] = source;
 }
 
-int PhaseIndex(const std::vector<Phase>& phases, const std::string& file, const toml::node* n,
-               const std::string& key, const std::string& name) {
-  for (size_t k = 0; k < phases.size(); ++k)
-    if (phases[k].name == name) return static_cast<int>(k);
-  std::string known;
-  for (const Phase& p : phases) known += (known.empty() ? "" : ", ") + p.name;
-  Fail(file, n, key, "no phase named \"" + name + "\"; phases are: " + known);
+// The node at a dotted path and the table that holds (or would hold) it; `parent` is null when
+// a table on the way is missing.
+struct Found {
+  const toml::node* node = nullptr;
+  const toml::node* parent = nullptr;
+};
+
+Found Lookup(const std::string& file, const toml::node& from, const std::string& path) {
+  Found f{nullptr, &from};
+  size_t begin = 0;
+  for (;;) {
+    const size_t dot = path.find('.', begin);
+    const std::string part =
+        path.substr(begin, dot == std::string::npos ? std::string::npos : dot - begin);
+    const toml::table* t = f.parent->as_table();
+    const toml::node* n = t->get(part);
+    if (dot == std::string::npos) {
+      f.node = n;
+      return f;
+    }
+    if (n == nullptr) return Found{nullptr, nullptr};
+    if (!n->is_table())
+      Fail(file, n, path.substr(0, dot), "expected a table [" + path.substr(0, dot) + "]");
+    f.parent = n;
+    begin = dot + 1;
+  }
+}
+
+std::string Expected(const Key& k) {
+  const std::string unit = k.unit.empty() ? "" : " (" + k.unit + ")";
+  switch (k.type) {
+    case KeyType::kNumber:
+      return k.range.Text() + unit;
+    case KeyType::kInteger:
+      return k.range.Text("whole number") + unit;
+    case KeyType::kBool:
+      return "true or false";
+    case KeyType::kString:
+      break;
+  }
+  if (k.choices.empty()) return "a string";
+  std::string s;
+  for (size_t i = 0; i < k.choices.size(); ++i)
+    s += (i == 0 ? "" : i + 1 == k.choices.size() ? " or " : ", ") + ("\"" + k.choices[i] + "\"");
+  return s;
+}
+
+// The node's value as the key's type, refused with the key's name unless it is what the key
+// accepts.
+KeyValue Convert(const std::string& file, const toml::node& n, const Key& k) {
+  const auto refuse = [&]() {
+    Fail(file, &n, k.path, "expected " + Expected(k) + ", got " + Show(n));
+  };
+  switch (k.type) {
+    case KeyType::kNumber: {
+      if (!n.is_number()) Fail(file, &n, k.path, "expected a number, got " + Show(n));
+      const double v = *n.value<double>();
+      if (!std::isfinite(v)) Fail(file, &n, k.path, "expected a finite number, got " + Show(n));
+      if (!k.range.Contains(v)) refuse();
+      return v;
+    }
+    case KeyType::kInteger: {
+      if (!n.is_integer()) Fail(file, &n, k.path, "expected a whole number, got " + Show(n));
+      const long v = static_cast<long>(*n.value<int64_t>());
+      if (!k.range.Contains(static_cast<double>(v))) refuse();
+      return v;
+    }
+    case KeyType::kBool:
+      if (!n.is_boolean()) refuse();
+      return *n.value<bool>();
+    case KeyType::kString: {
+      if (!n.is_string()) Fail(file, &n, k.path, "expected a string, got " + Show(n));
+      const std::string v = *n.value<std::string>();
+      if (!k.choices.empty() && std::find(k.choices.begin(), k.choices.end(), v) == k.choices.end())
+        refuse();
+      return v;
+    }
+  }
+  return {};
+}
+
+// Reads one key from `table` (the element of an array of tables, or the root) into the case.
+void ReadKey(const std::string& file, const toml::node& table, const Key& k,
+             const std::string& path, Case& c, int element) {
+  const Found f = Lookup(file, table, path);
+  if (f.node == nullptr) {
+    if (k.need == Need::kRequired || (k.need == Need::kWithTable && f.parent != nullptr))
+      Fail(file, f.parent, k.path, "missing; expected " + Expected(k));
+    return;
+  }
+  const KeyValue v = Convert(file, *f.node, k);
+  try {
+    k.set(c, element, v);
+  } catch (const std::invalid_argument& e) {
+    Fail(file, f.node, k.path, e.what());
+  }
+}
+
+// Arrays of tables a case must have at least one of.
+bool RequiredArray(const std::string& name) { return name == "phases" || name == "fill"; }
+
+// Reads every key of the table, in its order: an array's keys element by element.
+void ReadKeys(const std::string& file, const toml::table& root, Case& c) {
+  const std::vector<Key>& keys = CaseKeys();
+  for (size_t i = 0; i < keys.size();) {
+    const std::string array = keys[i].array();
+    if (array.empty()) {
+      ReadKey(file, root, keys[i], keys[i].path, c, 0);
+      ++i;
+      continue;
+    }
+    size_t end = i;
+    while (end < keys.size() && keys[end].array() == array) ++end;
+    const toml::node* n = root.get(array);
+    if (n == nullptr && RequiredArray(array))
+      Fail(file, nullptr, array, "expected one or more [[" + array + "]] tables");
+    if (n != nullptr) {
+      if (!n->is_array_of_tables() || n->as_array()->empty())
+        Fail(file, n, array, "expected one or more [[" + array + "]] tables");
+      const toml::array& elements = *n->as_array();
+      const int count = static_cast<int>(elements.size());
+      if (array == "phases") c.params.phases.resize(count);
+      if (array == "fill") c.params.fills.resize(count);
+      if (array == "events") c.params.events.resize(count);
+      for (int e = 0; e < count; ++e)
+        for (size_t k = i; k < end; ++k)
+          ReadKey(file, *elements.get(e), keys[k], keys[k].path.substr(array.size() + 3), c, e);
+    }
+    i = end;
+  }
+}
+
+const toml::node* At(const toml::table& root, const std::string& path) {
+  return root.at_path(path).node();
 }
 
 void CheckInside(const std::string& file, const toml::node* n, const std::string& key,
@@ -211,163 +275,73 @@ void CheckInside(const std::string& file, const toml::node* n, const std::string
              std::to_string(p.domain_max.y()) + "] m");
 }
 
-Params ReadParams(const std::string& file, const toml::table& root) {
-  Params p;
-  const auto section = [&](const char* name) {
-    const toml::node* n = root.get(name);
-    if (n != nullptr && !n->is_table())
-      Fail(file, n, name, "expected a table [" + std::string(name) + "]");
-    return TableReader(file, n ? n->as_table() : nullptr, name);
-  };
-  const auto require_section = [&](const char* name) {
-    if (!root.contains(name)) throw CaseError(file + ": missing table [" + std::string(name) + "]");
-    return section(name);
-  };
-
-  const TableReader domain = require_section("domain");
-  p.domain_min = Vec2(domain.Number("x_min"), domain.Number("y_min"));
-  p.domain_max = Vec2(domain.Number("x_max"), domain.Number("y_max"));
+// What one key cannot say alone: the box and its walls, the regions for their shapes, the
+// defaults that follow from other keys.
+void CheckTogether(const std::string& file, const toml::table& root, Params& p) {
   if (!(p.domain_max.x() > p.domain_min.x()))
-    Fail(file, domain.Node("x_max"), "domain.x_max", "expected a value above domain.x_min");
+    Fail(file, At(root, "domain.x_max"), "domain.x_max", "expected a value above domain.x_min");
   if (!(p.domain_max.y() > p.domain_min.y()))
-    Fail(file, domain.Node("y_max"), "domain.y_max", "expected a value above domain.y_min");
-  p.periodic = {domain.Bool("periodic_x", false), domain.Bool("periodic_y", false)};
+    Fail(file, At(root, "domain.y_max"), "domain.y_max", "expected a value above domain.y_min");
 
-  const TableReader particles = require_section("particles");
-  p.dx = particles.Positive("dx", "m");
-  p.h_over_dx = particles.Number("h_over_dx", 1.5);
-  if (!(p.h_over_dx >= 1 && p.h_over_dx <= 3))
-    Fail(file, particles.Node("h_over_dx"), "particles.h_over_dx", "expected a number in [1, 3]");
-
-  // Phases.
-  const toml::node* phases = root.get("phases");
-  if (phases == nullptr || !phases->is_array_of_tables() || phases->as_array()->empty())
-    Fail(file, phases, "phases", "expected one or more [[phases]] tables");
-  for (const toml::node& e : *phases->as_array()) {
-    const TableReader t(file, e.as_table(), "phases[]");
-    Phase ph{t.String("name"), t.Positive("density", "kg/m^3"), t.Positive("viscosity", "Pa s")};
-    for (const Phase& other : p.phases)
-      if (other.name == ph.name)
-        Fail(file, t.Node("name"), "phases[].name", "\"" + ph.name + "\" is defined twice");
-    p.phases.push_back(ph);
-  }
-
-  const TableReader surface = require_section("surface");
-  p.sigma = surface.Positive("sigma", "N/m");
-  const double angle = surface.Angle("contact_angle");
-  const std::string rule = surface.String("wall_colour", std::string("contact_angle"));
-  if (rule == "normal")
-    p.wall_colour = WallColourRule::kAlongNormal;
-  else if (rule != "contact_angle")
-    Fail(file, surface.Node("wall_colour"), "surface.wall_colour",
-         "expected \"normal\" or \"contact_angle\", got \"" + rule + "\"");
-  p.turned_depth_dx = surface.Number("turned_depth", 1.0);
-  if (!(p.turned_depth_dx >= 0))
-    Fail(file, surface.Node("turned_depth"), "surface.turned_depth",
-         "expected a number >= 0 (in dx)");
-  p.curvature_from_walls = surface.Bool("curvature_from_walls", false);
-  p.main_phase = PhaseIndex(p.phases, file, surface.Node("main_phase"), "surface.main_phase",
-                            surface.String("main_phase"));
-
-  // Walls.
-  const TableReader walls = section("walls");
   const double support = 2 * p.h();
   for (int s = 0; s < 4; ++s) {
-    const char* name = kSideNames[s];
-    WallSpec& w = p.walls[s];
-    w.contact_angle_deg = angle;
-    if (!walls.Has(name)) continue;
-    const toml::node* n = walls.Node(name);
-    if (!n->is_table()) Fail(file, n, "walls." + std::string(name), "expected a table");
-    const TableReader t(file, n->as_table(), "walls." + std::string(name));
-    w.present = true;
-    w.layers = static_cast<int>(t.Integer("layers"));
-    w.contact_angle_deg = t.Angle("contact_angle", angle);
+    const WallSpec& w = p.walls[s];
+    const std::string wall = std::string("walls.") + kSideNames[s];
+    if (!w.present) continue;
     if (w.layers * p.dx < support * (1 - 1e-9)) {
       std::ostringstream o;
       o << w.layers << " layers are " << w.layers * p.dx
         << " m thick, thinner than the kernel support 2h = " << support << " m; expected at least "
         << static_cast<int>(std::ceil(support / p.dx - 1e-9));
-      Fail(file, t.Node("layers"), t.Key("layers"), o.str());
+      Fail(file, At(root, wall + ".layers"), wall + ".layers", o.str());
     }
     const int axis = (s == kLeft || s == kRight) ? 0 : 1;
     if (p.periodic[axis])
-      Fail(file, n, "walls." + std::string(name),
+      Fail(file, At(root, wall), wall,
            std::string("a wall on a periodic axis (domain.periodic_") + (axis ? "y" : "x") +
                " = true)");
   }
   for (int axis = 0; axis < 2; ++axis) {
+    const std::string periodic = axis ? "domain.periodic_y" : "domain.periodic_x";
     const double length = p.domain_max[axis] - p.domain_min[axis];
     if (p.periodic[axis] && length < 3 * support)
-      Fail(file, domain.Node(axis ? "periodic_y" : "periodic_x"),
-           axis ? "domain.periodic_y" : "domain.periodic_x",
+      Fail(file, At(root, periodic), periodic,
            "a periodic axis must be at least three kernel supports (" +
                std::to_string(3 * support) + " m) long");
-  }
-  for (int axis = 0; axis < 2; ++axis) {
-    const double cells = (p.domain_max[axis] - p.domain_min[axis]) / p.dx;
+    const double cells = length / p.dx;
+    const std::string max = axis ? "domain.y_max" : "domain.x_max";
     if (std::abs(cells - std::round(cells)) > 1e-6)
-      Fail(file, domain.Node(axis ? "y_max" : "x_max"), axis ? "domain.y_max" : "domain.x_max",
+      Fail(file, At(root, max), max,
            "the box must hold a whole number of particles.dx; it holds " + std::to_string(cells));
   }
 
-  // Fill regions.
-  const toml::node* fills = root.get("fill");
-  if (fills == nullptr || !fills->is_array_of_tables())
-    Fail(file, fills, "fill", "expected one or more [[fill]] tables");
-  for (const toml::node& e : *fills->as_array()) {
-    const TableReader t(file, e.as_table(), "fill[]");
-    FillRegion r;
-    r.phase = PhaseIndex(p.phases, file, t.Node("phase"), "fill[].phase", t.String("phase"));
-    const std::string shape = t.String("shape");
-    if (shape == "rectangle") {
-      r.shape = Shape::kRectangle;
-      r.min = Vec2(t.Number("x_min"), t.Number("y_min"));
-      r.max = Vec2(t.Number("x_max"), t.Number("y_max"));
+  const toml::array& fills = *root.get("fill")->as_array();
+  for (size_t e = 0; e < p.fills.size(); ++e) {
+    const toml::node& t = *fills.get(e);
+    const FillRegion& r = p.fills[e];
+    const auto require = [&](std::initializer_list<const char*> names, const char* shape) {
+      for (const char* name : names)
+        if (!t.as_table()->contains(name))
+          Fail(file, &t, std::string("fill[].") + name,
+               std::string("missing; expected a number (m) for a ") + shape);
+    };
+    if (r.shape == Shape::kRectangle) {
+      require({"x_min", "x_max", "y_min", "y_max"}, "rectangle");
       if (!(r.max.x() > r.min.x() && r.max.y() > r.min.y()))
-        Fail(file, &e, "fill[]", "expected x_max > x_min and y_max > y_min");
-      CheckInside(file, &e, "fill[]", p, r.min, r.max);
-    } else if (shape == "circle" || shape == "ellipse") {
-      r.shape = shape == "circle" ? Shape::kCircle : Shape::kEllipse;
-      r.centre = Vec2(t.Number("centre_x"), t.Number("centre_y"));
-      r.radii = shape == "circle" ? Vec2::Constant(t.Positive("radius", "m"))
-                                  : Vec2(t.Positive("radius_x", "m"), t.Positive("radius_y", "m"));
-      CheckInside(file, &e, "fill[]", p, r.centre - r.radii, r.centre + r.radii);
+        Fail(file, &t, "fill[]", "expected x_max > x_min and y_max > y_min");
+      CheckInside(file, &t, "fill[]", p, r.min, r.max);
     } else {
-      Fail(file, t.Node("shape"), "fill[].shape",
-           "expected \"rectangle\", \"circle\" or \"ellipse\", got \"" + shape + "\"");
-    }
-    p.fills.push_back(r);
-  }
-
-  const TableReader time = require_section("time");
-  p.t_end = time.Positive("end", "s");
-  p.output_interval = time.Positive("output_interval", "s");
-
-  // Events.
-  if (const toml::node* events = root.get("events")) {
-    if (!events->is_array_of_tables()) Fail(file, events, "events", "expected [[events]] tables");
-    for (const toml::node& e : *events->as_array()) {
-      const TableReader t(file, e.as_table(), "events[]");
-      const std::string kind = t.String("kind");
-      if (kind != "shear_flow")
-        Fail(file, t.Node("kind"), "events[].kind",
-             "expected \"shear_flow\", got \"" + kind + "\"");
-      ShearEvent ev;
-      ev.time = t.Number("time");
-      if (ev.time < 0) Fail(file, t.Node("time"), "events[].time", "expected a time >= 0");
-      ev.phase = PhaseIndex(p.phases, file, t.Node("phase"), "events[].phase", t.String("phase"));
-      ev.peak_speed = t.Number("peak_speed");
-      ev.height = t.Positive("height", "m");
-      p.events.push_back(ev);
+      require({"centre_x", "centre_y"}, r.shape == Shape::kCircle ? "circle" : "ellipse");
+      if (r.shape == Shape::kCircle)
+        require({"radius"}, "circle");
+      else
+        require({"radius_x", "radius_y"}, "ellipse");
+      CheckInside(file, &t, "fill[]", p, r.centre - r.radii, r.centre + r.radii);
     }
   }
 
   // Sound speed: 10 v_max, the paper's rule for about 1 % density variation.
-  const TableReader eos = section("eos");
-  if (eos.Has("sound_speed")) {
-    p.sound_speed = eos.Positive("sound_speed", "m/s");
-  } else {
+  if (p.sound_speed == 0) {
     double length = p.domain_max.x() - p.domain_min.x();
     for (const FillRegion& r : p.fills)
       if (r.shape != Shape::kRectangle) length = std::min(length, r.radii.minCoeff());
@@ -375,36 +349,9 @@ Params ReadParams(const std::string& file, const toml::table& root) {
     for (const ShearEvent& e : p.events) v_max = std::max(v_max, std::abs(e.peak_speed));
     p.sound_speed = 10 * v_max;
   }
-
-  p.background_pressure = eos.Number("background_pressure", 0.0);
-  if (!(p.background_pressure >= 0))
-    Fail(file, eos.Node("background_pressure"), "eos.background_pressure",
-         "expected a pressure >= 0 (Pa)");
-
-  const TableReader gravity = section("gravity");
-  p.gravity = Vec2(gravity.Number("x", 0.0), gravity.Number("y", 0.0));
-  const TableReader damping = section("damping");
-  p.damping_rate = damping.Number("rate", 0.0);
-  if (p.damping_rate < 0)
-    Fail(file, damping.Node("rate"), "damping.rate", "expected a rate >= 0 (1/s)");
-  p.damping_until = damping.Number("until", p.t_end);
-
-  const TableReader diag = section("diagnostics");
-  const std::string kind = diag.String("kind", std::string("none"));
-  if (kind == "meniscus") {
-    p.diagnostics = DiagnosticsKind::kMeniscus;
-    p.meniscus_level = diag.Number("level");
-  } else if (kind == "drop") {
-    p.diagnostics = DiagnosticsKind::kDrop;
-  } else if (kind != "none") {
-    Fail(file, diag.Node("kind"), "diagnostics.kind",
-         "expected \"meniscus\", \"drop\" or \"none\", got \"" + kind + "\"");
-  }
-  p.equilibrium_fraction = diag.Number("equilibrium_fraction", 0.2);
-  if (!(p.equilibrium_fraction > 0 && p.equilibrium_fraction <= 1))
-    Fail(file, diag.Node("equilibrium_fraction"), "diagnostics.equilibrium_fraction",
-         "expected a number in (0, 1]");
-  return p;
+  if (p.diagnostics == DiagnosticsKind::kMeniscus && At(root, "diagnostics.level") == nullptr)
+    Fail(file, At(root, "diagnostics"), "diagnostics.level",
+         "missing; expected a number (m) for a meniscus");
 }
 
 // Refuses, before anything is allocated, a case that would not fit the memory limit.
@@ -417,7 +364,7 @@ void CheckResources(const std::string& file, const toml::node* limit_node, const
     << e.wall << " wall particles, about " << e.bytes / 1e9 << " GB, over the limit of "
     << c.memory_limit_bytes / 1e9 << " GB" << (limit_node ? "" : " (half this machine's memory)")
     << "; raise limits.memory_gb if that is meant";
-  throw CaseError(Where(file, limit_node ? limit_node : nullptr) + ": " + o.str());
+  throw CaseError(Where(file, limit_node) + ": " + o.str());
 }
 
 }  // namespace
@@ -448,14 +395,10 @@ Case LoadCaseText(const std::string& text, const std::string& path,
   Case c;
   c.path = path;
   c.name = std::filesystem::path(path).stem().string();
-  c.params = ReadParams(path, root);
-  const TableReader limits(path, root.get("limits") ? root.get("limits")->as_table() : nullptr,
-                           "limits");
-  if (limits.Has("memory_gb"))
-    c.memory_limit_bytes = limits.Positive("memory_gb", "GB") * 1e9;
-  else
-    c.memory_limit_bytes = DefaultMemoryLimit();
-  CheckResources(path, limits.Node("memory_gb"), c);
+  c.memory_limit_bytes = DefaultMemoryLimit();
+  ReadKeys(path, root, c);
+  CheckTogether(path, root, c.params);
+  CheckResources(path, At(root, "limits.memory_gb"), c);
   return c;
 }
 

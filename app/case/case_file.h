@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/case/parameter_table.h"
 #include "engine/params.h"
 #include "engine/time_step.h"
 
@@ -13,13 +14,6 @@ namespace droplab {
 
 struct CaseError : std::runtime_error {
   using std::runtime_error::runtime_error;
-};
-
-struct Case {
-  std::string path;
-  std::string name;  // file name without folder and extension
-  Params params;
-  double memory_limit_bytes = 0;  // limits.memory_gb: a case estimated above it is refused
 };
 
 // `overrides` are "dotted.key=VALUE" strings from --set; VALUE is read as TOML (a bare word that

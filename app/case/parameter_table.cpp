@@ -1,116 +1,422 @@
 #include "app/case/parameter_table.h"
 
+#include <cmath>
+#include <cstdio>
 #include <sstream>
+#include <stdexcept>
 
-#include "engine/params.h"
+#include "engine/solver.h"
 
 namespace droplab {
+namespace {
 
-const std::vector<KeySpec>& CaseKeys() {
-  static const std::vector<KeySpec> keys = [] {
-    using K = KeyType;
-    std::vector<KeySpec> k = {
-        {"domain.x_min", K::kNumber, "m", "required",
-         "left edge of the fluid box (walls lie outside it)"},
-        {"domain.x_max", K::kNumber, "m", "required", "right edge of the fluid box"},
-        {"domain.y_min", K::kNumber, "m", "required", "bottom edge of the fluid box"},
-        {"domain.y_max", K::kNumber, "m", "required", "top edge of the fluid box"},
-        {"domain.periodic_x", K::kBool, "", "false", "periodic in x (no left or right wall then)"},
-        {"domain.periodic_y", K::kBool, "", "false", "periodic in y (no bottom or top wall then)"},
-    };
-    for (const char* side : kSideNames) {
-      const std::string s = side;
-      k.push_back(
-          {"walls." + s + ".layers", K::kInteger, "", "required if the wall exists",
-           "rows of wall particles, each dx thick; together at least the kernel support 2h. "
-           "Leave the [walls." +
-               s + "] table out for an open (or periodic) side"});
-      k.push_back({"walls." + s + ".contact_angle", K::kNumber, "deg", "surface.contact_angle",
-                   "static contact angle of this wall, through the main phase, in (0, 180)"});
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// Builders for the entries below: each names the key, its unit, what it accepts, its meaning
+// and a function giving the place of its value in a Case.
+using NumberRef = std::function<double&(Case&, int)>;
+
+Key Basic(std::string path, KeyType type, std::string unit, std::string meaning,
+          Need need = Need::kOptional, Range range = {}) {
+  Key k;
+  k.path = std::move(path);
+  k.type = type;
+  k.unit = std::move(unit);
+  k.meaning = std::move(meaning);
+  k.need = need;
+  k.range = range;
+  return k;
+}
+
+Key NumberKey(std::string path, std::string unit, Need need, Range range, std::string meaning,
+              NumberRef ref) {
+  Key k =
+      Basic(std::move(path), KeyType::kNumber, std::move(unit), std::move(meaning), need, range);
+  k.get = [ref](const Case& c, int e) {
+    Case copy = c;  // the reference is only read
+    return KeyValue(ref(copy, e));
+  };
+  k.set = [ref](Case& c, int e, const KeyValue& v) { ref(c, e) = std::get<double>(v); };
+  return k;
+}
+
+Key BoolKey(std::string path, std::string meaning, std::function<bool&(Case&)> ref) {
+  Key k = Basic(std::move(path), KeyType::kBool, "", std::move(meaning));
+  k.get = [ref](const Case& c, int) {
+    Case copy = c;
+    return KeyValue(ref(copy));
+  };
+  k.set = [ref](Case& c, int, const KeyValue& v) { ref(c) = std::get<bool>(v); };
+  return k;
+}
+
+// A string key with a fixed set of values, kept in Params as an enum.
+template <typename Enum>
+Key ChoiceKey(std::string path, Need need, std::vector<std::string> choices, std::string meaning,
+              std::function<Enum&(Case&, int)> ref) {
+  Key k = Basic(std::move(path), KeyType::kString, "", std::move(meaning), need);
+  k.choices = choices;
+  k.get = [ref, choices](const Case& c, int e) {
+    Case copy = c;
+    return KeyValue(choices[static_cast<size_t>(ref(copy, e))]);
+  };
+  k.set = [ref, choices](Case& c, int e, const KeyValue& v) {
+    for (size_t i = 0; i < choices.size(); ++i)
+      if (choices[i] == std::get<std::string>(v)) ref(c, e) = static_cast<Enum>(i);
+  };
+  return k;
+}
+
+// A key naming a phase; the setter looks the name up among the phases read before.
+Key PhaseKey(std::string path, std::string meaning, std::function<int&(Case&, int)> ref) {
+  Key k = Basic(std::move(path), KeyType::kString, "", std::move(meaning), Need::kRequired);
+  k.get = [ref](const Case& c, int e) {
+    Case copy = c;
+    const int i = ref(copy, e);
+    return KeyValue(i < static_cast<int>(c.params.phases.size()) ? c.params.phases[i].name : "");
+  };
+  k.set = [ref](Case& c, int e, const KeyValue& v) {
+    const std::string& name = std::get<std::string>(v);
+    std::string known;
+    for (size_t i = 0; i < c.params.phases.size(); ++i) {
+      if (c.params.phases[i].name == name) {
+        ref(c, e) = static_cast<int>(i);
+        return;
+      }
+      known += (known.empty() ? "" : ", ") + c.params.phases[i].name;
     }
-    const std::vector<KeySpec> rest = {
-        {"phases[].name", K::kString, "", "required",
-         "name used by fill, events and surface.main_phase"},
-        {"phases[].density", K::kNumber, "kg/m^3", "required", "rest density, > 0"},
-        {"phases[].viscosity", K::kNumber, "Pa s", "required", "dynamic viscosity, > 0"},
-        {"fill[].phase", K::kString, "", "required",
-         "phase given to the lattice cells inside the region; later regions override earlier ones, "
-         "cells in none stay empty"},
-        {"fill[].shape", K::kString, "", "required", "\"rectangle\", \"circle\" or \"ellipse\""},
-        {"fill[].x_min", K::kNumber, "m", "required for a rectangle",
-         "rectangle left edge (likewise x_max, y_min, y_max)"},
-        {"fill[].x_max", K::kNumber, "m", "required for a rectangle", "rectangle right edge"},
-        {"fill[].y_min", K::kNumber, "m", "required for a rectangle", "rectangle bottom edge"},
-        {"fill[].y_max", K::kNumber, "m", "required for a rectangle", "rectangle top edge"},
-        {"fill[].centre_x", K::kNumber, "m", "required for a circle or ellipse", "centre x"},
-        {"fill[].centre_y", K::kNumber, "m", "required for a circle or ellipse", "centre y"},
-        {"fill[].radius", K::kNumber, "m", "required for a circle", "radius, > 0"},
-        {"fill[].radius_x", K::kNumber, "m", "required for an ellipse", "semi-axis along x, > 0"},
-        {"fill[].radius_y", K::kNumber, "m", "required for an ellipse", "semi-axis along y, > 0"},
-        {"surface.sigma", K::kNumber, "N/m", "required", "interfacial tension, > 0"},
-        {"surface.contact_angle", K::kNumber, "deg", "required",
-         "default static contact angle of every wall, through the main phase, in (0, 180)"},
-        {"surface.turned_depth", K::kNumber, "dx", "1",
-         "contact-line fluid particles closer than this to a wall get the contact-angle normal: 1 "
-         "turns the first fluid layer only, 3 (= 2h / dx) all within 2h as in METHOD.md, 0 none "
-         "(the wall particles are turned too when surface.curvature_from_walls)"},
-        {"surface.curvature_from_walls", K::kBool, "", "false",
-         "true sums the wall particles' contact-angle normals into the curvature of the fluid near "
-         "the wall, as METHOD.md does; false leaves them out (README, Where the method differs)"},
-        {"surface.wall_colour", K::kString, "", "\"contact_angle\"",
-         "how wall particles get their colour: \"contact_angle\" continues the interface into the "
-         "wall at the contact angle, \"normal\" copies the first fluid layer in front (the paper)"},
-        {"surface.main_phase", K::kString, "", "required",
-         "the phase with colour 1; contact angles are measured through it"},
-        {"particles.dx", K::kNumber, "m", "required", "initial lattice spacing, > 0"},
-        {"particles.h_over_dx", K::kNumber, "", "1.5", "smoothing length over dx, in [1, 3]"},
-        {"time.end", K::kNumber, "s", "required", "simulated time at which the run stops, > 0"},
-        {"time.output_interval", K::kNumber, "s", "required",
-         "interval of the rows of series.csv, > 0"},
-        {"eos.sound_speed", K::kNumber, "m/s", "10 v_max",
-         "artificial sound speed c0; left out, v_max is the larger of the capillary speed "
-         "sqrt(sigma / (rho_min L)) (L: smallest circle or ellipse radius, else the box width) and "
-         "the events' peak speeds"},
-        {"eos.background_pressure", K::kNumber, "Pa", "0",
-         "constant added to the Tait pressure, >= 0; keeps the pressures positive where the case's "
-         "own are smaller than the acoustic noise (the tank), so that the particles stay ordered; "
-         "it also resists contact-line motion, so keep it small"},
-        {"gravity.x", K::kNumber, "m/s^2", "0", "body acceleration, x"},
-        {"gravity.y", K::kNumber, "m/s^2", "0", "body acceleration, y"},
-        {"damping.rate", K::kNumber, "1/s", "0",
-         "velocity drag -rate v that speeds up the approach to equilibrium; 0 is off"},
-        {"damping.until", K::kNumber, "s", "time.end", "the drag acts while t < until"},
-        {"events[].time", K::kNumber, "s", "required", "when the event happens"},
-        {"events[].kind", K::kString, "", "required",
-         "\"shear_flow\": set V_x = D y (l - y) on a phase, y from domain.y_min"},
-        {"events[].phase", K::kString, "", "required", "phase whose particles get the velocity"},
-        {"events[].peak_speed", K::kNumber, "m/s", "required", "V_x at y = l / 2"},
-        {"events[].height", K::kNumber, "m", "required", "l, the height of the profile, > 0"},
-        {"diagnostics.kind", K::kString, "", "\"none\"",
-         "\"meniscus\" (tank: rise_left, rise_right, level_centre), \"drop\" (drop on the bottom "
-         "wall: contact_length, angle_left, angle_right, height, centroid_x, centroid_y) or "
-         "\"none\""},
-        {"diagnostics.level", K::kNumber, "m", "required for a meniscus",
-         "initial interface height the meniscus columns are measured from"},
-        {"limits.memory_gb", K::kNumber, "GB", "half the machine's memory",
-         "a case whose particles and neighbour lists are estimated to need more is refused before "
-         "anything is allocated (droplab check prints the estimate)"},
-        {"diagnostics.equilibrium_fraction", K::kNumber, "", "0.2",
-         "last part of the run averaged into summary.json's equilibrium, in (0, 1]"},
+    throw std::invalid_argument("no phase named \"" + name + "\"; phases are: " + known);
+  };
+  return k;
+}
+
+Key WithDefault(Key k, std::string text) {
+  k.default_text = std::move(text);
+  return k;
+}
+
+Key WithWidget(Key k, Widget w, std::function<void(Solver&, double)> live = nullptr) {
+  k.widget = std::move(w);
+  k.live = std::move(live);
+  return k;
+}
+
+std::vector<Key> MakeKeys() {
+  using N = Need;
+  std::vector<Key> k;
+  const auto add = [&](Key key) { k.push_back(std::move(key)); };
+
+  // Keys are read in this order, so it matters where one key's value depends on another's:
+  // phases before the keys that name them, surface.contact_angle (every wall) before each
+  // wall's own angle. The Parameters panel shows its sliders in this order too.
+  add(NumberKey("domain.x_min", "m", N::kRequired, {},
+                "left edge of the fluid box (walls lie outside it)",
+                [](Case& c, int) -> double& { return c.params.domain_min.x(); }));
+  add(NumberKey("domain.x_max", "m", N::kRequired, {}, "right edge of the fluid box",
+                [](Case& c, int) -> double& { return c.params.domain_max.x(); }));
+  add(NumberKey("domain.y_min", "m", N::kRequired, {}, "bottom edge of the fluid box",
+                [](Case& c, int) -> double& { return c.params.domain_min.y(); }));
+  add(NumberKey("domain.y_max", "m", N::kRequired, {}, "top edge of the fluid box",
+                [](Case& c, int) -> double& { return c.params.domain_max.y(); }));
+  for (int axis = 0; axis < 2; ++axis) {
+    const std::string x = axis ? "y" : "x";
+    add(BoolKey(
+        "domain.periodic_" + x,
+        "periodic in " + x + " (no " + (axis ? "bottom or top" : "left or right") + " wall then)",
+        [axis](Case& c) -> bool& { return c.params.periodic[axis]; }));
+  }
+
+  {
+    Key name = Basic("phases[].name", KeyType::kString, "",
+                     "name used by fill, events and surface.main_phase", N::kRequired);
+    name.get = [](const Case& c, int e) { return KeyValue(c.params.phases[e].name); };
+    name.set = [](Case& c, int e, const KeyValue& v) {
+      const std::string& s = std::get<std::string>(v);
+      for (int other = 0; other < e; ++other)
+        if (c.params.phases[other].name == s)
+          throw std::invalid_argument("\"" + s + "\" is defined twice");
+      c.params.phases[e].name = s;
     };
-    k.insert(k.end(), rest.begin(), rest.end());
-    return k;
-  }();
+    add(name);
+  }
+  add(NumberKey("phases[].density", "kg/m^3", N::kRequired, Positive(), "rest density",
+                [](Case& c, int e) -> double& { return c.params.phases[e].rest_density; }));
+  add(NumberKey("phases[].viscosity", "Pa s", N::kRequired, Positive(), "dynamic viscosity",
+                [](Case& c, int e) -> double& { return c.params.phases[e].viscosity; }));
+
+  {
+    Key angle = NumberKey("surface.contact_angle", "deg", N::kRequired, Open(0, 180),
+                          "static contact angle of every wall, through the main phase; "
+                          "walls.SIDE.contact_angle overrides it for one wall",
+                          nullptr);
+    angle.get = [](const Case& c, int) { return KeyValue(c.params.ShownContactAngle()); };
+    angle.set = [](Case& c, int, const KeyValue& v) {
+      for (WallSpec& w : c.params.walls) w.contact_angle_deg = std::get<double>(v);
+    };
+    // 1 to 179 degrees: 240 pixels wide (panels.cpp), under a degree a pixel, so that a drag
+    // reaches every whole degree.
+    angle.widget = Widget{"Contact angle", 1.0f, 179.0f, 1, "%.0f deg"};
+    angle.live = [](Solver& s, double v) {
+      for (int side = 0; side < 4; ++side) s.SetContactAngle(side, v);
+    };
+    add(angle);
+  }
+  add(WithWidget(NumberKey("surface.sigma", "N/m", N::kRequired, Positive(), "interfacial tension",
+                           [](Case& c, int) -> double& { return c.params.sigma; }),
+                 {"Surface tension", 0.001f, 0.2f, 1, "%.4f N/m"},
+                 [](Solver& s, double v) { s.SetSurfaceTension(v); }));
+  add(NumberKey("surface.turned_depth", "dx", N::kOptional, AtLeast(0),
+                "contact-line fluid particles closer than this to a wall get the contact-angle "
+                "normal: 1 turns the first fluid layer only, 3 (= 2h / dx) all within 2h as in "
+                "METHOD.md, 0 none (the wall particles are turned too when "
+                "surface.curvature_from_walls)",
+                [](Case& c, int) -> double& { return c.params.turned_depth_dx; }));
+  add(BoolKey("surface.curvature_from_walls",
+              "true sums the wall particles' contact-angle normals into the curvature of the fluid "
+              "near the wall, as METHOD.md does; false leaves them out (README, Where the method "
+              "differs)",
+              [](Case& c) -> bool& { return c.params.curvature_from_walls; }));
+  add(ChoiceKey<WallColourRule>(
+      "surface.wall_colour", N::kOptional, {"normal", "contact_angle"},
+      "how wall particles get their colour: \"contact_angle\" continues the interface into the "
+      "wall at the contact angle, \"normal\" copies the first fluid layer in front (the paper)",
+      [](Case& c, int) -> WallColourRule& { return c.params.wall_colour; }));
+  add(PhaseKey("surface.main_phase",
+               "the phase with colour 1; contact angles are measured through it",
+               [](Case& c, int) -> int& { return c.params.main_phase; }));
+
+  for (int s = 0; s < 4; ++s) {
+    const std::string side = kSideNames[s];
+    Key layers =
+        Basic("walls." + side + ".layers", KeyType::kInteger, "",
+              "rows of wall particles, each dx thick; together at least the kernel support 2h. "
+              "Leave the [walls." +
+                  side + "] table out for an open (or periodic) side",
+              N::kWithTable, AtLeast(1));
+    layers.get = [s](const Case& c, int) { return KeyValue(long{c.params.walls[s].layers}); };
+    layers.set = [s](Case& c, int, const KeyValue& v) {
+      c.params.walls[s].layers = static_cast<int>(std::get<long>(v));
+      c.params.walls[s].present = true;
+    };
+    layers.default_text = "required if the wall exists";
+    add(layers);
+    add(WithDefault(
+        NumberKey("walls." + side + ".contact_angle", "deg", N::kOptional, Open(0, 180),
+                  "static contact angle of this wall, through the main phase",
+                  [s](Case& c, int) -> double& { return c.params.walls[s].contact_angle_deg; }),
+        "surface.contact_angle"));
+  }
+
+  add(PhaseKey("fill[].phase",
+               "phase given to the lattice cells inside the region; later regions override "
+               "earlier ones, cells in none stay empty",
+               [](Case& c, int e) -> int& { return c.params.fills[e].phase; }));
+  add(ChoiceKey<Shape>("fill[].shape", N::kRequired, {"rectangle", "circle", "ellipse"},
+                       "the region's shape",
+                       [](Case& c, int e) -> Shape& { return c.params.fills[e].shape; }));
+  const auto corner = [&](const char* name, const char* meaning, bool max, int axis) {
+    add(WithDefault(NumberKey(std::string("fill[].") + name, "m", N::kOptional, {}, meaning,
+                              [max, axis](Case& c, int e) -> double& {
+                                FillRegion& r = c.params.fills[e];
+                                return max ? r.max[axis] : r.min[axis];
+                              }),
+                    "required for a rectangle"));
+  };
+  corner("x_min", "rectangle left edge", false, 0);
+  corner("x_max", "rectangle right edge", true, 0);
+  corner("y_min", "rectangle bottom edge", false, 1);
+  corner("y_max", "rectangle top edge", true, 1);
+  for (int axis = 0; axis < 2; ++axis)
+    add(WithDefault(
+        NumberKey(std::string("fill[].centre_") + (axis ? "y" : "x"), "m", N::kOptional, {},
+                  std::string("centre ") + (axis ? "y" : "x"),
+                  [axis](Case& c, int e) -> double& { return c.params.fills[e].centre[axis]; }),
+        "required for a circle or ellipse"));
+  {
+    Key radius = WithDefault(
+        NumberKey("fill[].radius", "m", N::kOptional, Positive(), "radius",
+                  [](Case& c, int e) -> double& { return c.params.fills[e].radii.x(); }),
+        "required for a circle");
+    radius.set = [](Case& c, int e, const KeyValue& v) {
+      c.params.fills[e].radii = Vec2::Constant(std::get<double>(v));
+    };
+    add(radius);
+  }
+  for (int axis = 0; axis < 2; ++axis)
+    add(WithDefault(
+        NumberKey(std::string("fill[].radius_") + (axis ? "y" : "x"), "m", N::kOptional, Positive(),
+                  std::string("semi-axis along ") + (axis ? "y" : "x"),
+                  [axis](Case& c, int e) -> double& { return c.params.fills[e].radii[axis]; }),
+        "required for an ellipse"));
+
+  add(NumberKey("time.end", "s", N::kRequired, Positive(), "simulated time at which the run stops",
+                [](Case& c, int) -> double& { return c.params.t_end; }));
+  add(NumberKey("time.output_interval", "s", N::kRequired, Positive(),
+                "interval of the rows of series.csv",
+                [](Case& c, int) -> double& { return c.params.output_interval; }));
+
+  add(NumberKey("events[].time", "s", N::kRequired, AtLeast(0), "when the event happens",
+                [](Case& c, int e) -> double& { return c.params.events[e].time; }));
+  {
+    Key kind = Basic("events[].kind", KeyType::kString, "",
+                     "\"shear_flow\": set V_x = D y (l - y) on a phase, y from domain.y_min",
+                     N::kRequired);
+    kind.choices = {"shear_flow"};
+    kind.get = [](const Case&, int) { return KeyValue(std::string("shear_flow")); };
+    kind.set = [](Case&, int, const KeyValue&) {};  // the one kind there is
+    add(kind);
+  }
+  add(PhaseKey("events[].phase", "phase whose particles get the velocity",
+               [](Case& c, int e) -> int& { return c.params.events[e].phase; }));
+  add(WithWidget(NumberKey("events[].peak_speed", "m/s", N::kRequired, {}, "V_x at y = l / 2",
+                           [](Case& c, int e) -> double& { return c.params.events[e].peak_speed; }),
+                 {"Shear peak", 0.0f, 3.0f, 1, "%.2f m/s"},
+                 [](Solver& s, double v) { s.SetShearPeak(v); }));
+  add(NumberKey("events[].height", "m", N::kRequired, Positive(), "l, the height of the profile",
+                [](Case& c, int e) -> double& { return c.params.events[e].height; }));
+
+  add(WithDefault(
+      NumberKey("eos.sound_speed", "m/s", N::kOptional, Positive(),
+                "artificial sound speed c0; left out, v_max is the larger of the capillary speed "
+                "sqrt(sigma / (rho_min L)) (L: smallest circle or ellipse radius, else the box "
+                "width) and the events' peak speeds",
+                [](Case& c, int) -> double& { return c.params.sound_speed; }),
+      "10 v_max"));
+  add(NumberKey("eos.background_pressure", "Pa", N::kOptional, AtLeast(0),
+                "constant added to the Tait pressure; keeps the pressures positive where the "
+                "case's own are smaller than the acoustic noise (the tank), so that the particles "
+                "stay ordered; it also resists contact-line motion, so keep it small",
+                [](Case& c, int) -> double& { return c.params.background_pressure; }));
+  add(NumberKey("gravity.x", "m/s^2", N::kOptional, {}, "body acceleration, x",
+                [](Case& c, int) -> double& { return c.params.gravity.x(); }));
+  add(NumberKey("gravity.y", "m/s^2", N::kOptional, {}, "body acceleration, y",
+                [](Case& c, int) -> double& { return c.params.gravity.y(); }));
+  add(WithWidget(NumberKey("damping.rate", "1/s", N::kOptional, AtLeast(0),
+                           "velocity drag -rate v that speeds up the approach to equilibrium; 0 "
+                           "is off",
+                           [](Case& c, int) -> double& { return c.params.damping_rate; }),
+                 {"Damping", 0.0f, 2e4f, 1, "%.0f 1/s"},
+                 [](Solver& s, double v) { s.SetDamping(v); }));
+  add(WithDefault(NumberKey("damping.until", "s", N::kOptional, {}, "the drag acts while t < until",
+                            [](Case& c, int) -> double& { return c.params.damping_until; }),
+                  "time.end"));
+
+  add(WithWidget(NumberKey("particles.dx", "m", N::kRequired, Positive(), "initial lattice spacing",
+                           [](Case& c, int) -> double& { return c.params.dx; }),
+                 {"Spacing", 2.0f, 20.0f, 1e6, "%.2f um"}));
+  add(NumberKey("particles.h_over_dx", "", N::kOptional, Closed(1, 3), "smoothing length over dx",
+                [](Case& c, int) -> double& { return c.params.h_over_dx; }));
+
+  add(ChoiceKey<DiagnosticsKind>(
+      "diagnostics.kind", N::kOptional, {"none", "meniscus", "drop"},
+      "\"meniscus\" (tank: rise_left, rise_right, level_centre), \"drop\" (drop on the bottom "
+      "wall: contact_length, angle_left, angle_right, height, centroid_x, centroid_y) or \"none\"",
+      [](Case& c, int) -> DiagnosticsKind& { return c.params.diagnostics; }));
+  add(WithDefault(NumberKey("diagnostics.level", "m", N::kOptional, {},
+                            "initial interface height the meniscus columns are measured from",
+                            [](Case& c, int) -> double& { return c.params.meniscus_level; }),
+                  "required for a meniscus"));
+  add(NumberKey("diagnostics.equilibrium_fraction", "", N::kOptional, Range{0, 1, true, false},
+                "last part of the run averaged into summary.json's equilibrium",
+                [](Case& c, int) -> double& { return c.params.equilibrium_fraction; }));
+
+  {
+    Key memory = Basic("limits.memory_gb", KeyType::kNumber, "GB",
+                       "a case whose particles and neighbour lists are estimated to need more is "
+                       "refused before anything is allocated (droplab check prints the estimate)",
+                       N::kOptional, Positive());
+    memory.default_text = "half the machine's memory";
+    memory.get = [](const Case& c, int) { return KeyValue(c.memory_limit_bytes / 1e9); };
+    memory.set = [](Case& c, int, const KeyValue& v) {
+      c.memory_limit_bytes = std::get<double>(v) * 1e9;
+    };
+    add(memory);
+  }
+  return k;
+}
+
+}  // namespace
+
+bool Range::Contains(double v) const {
+  return (min_open ? v > min : v >= min) && (max_open ? v < max : v <= max);
+}
+
+bool Range::Bounded() const { return std::isfinite(min) || std::isfinite(max); }
+
+std::string Range::Text(const std::string& noun) const {
+  const bool lo = std::isfinite(min), hi = std::isfinite(max);
+  if (!lo && !hi) return "a " + noun;
+  if (lo && !hi) {
+    if (min == 0 && min_open) return "a positive " + noun;
+    return "a " + noun + (min_open ? " > " : " >= ") + Num(min);
+  }
+  if (!lo) return "a " + noun + (max_open ? " < " : " <= ") + Num(max);
+  return "a " + noun + " in " + (min_open ? "(" : "[") + Num(min) + ", " + Num(max) +
+         (max_open ? ")" : "]");
+}
+
+Range Positive() { return Range{0, std::numeric_limits<double>::infinity(), true, false}; }
+Range AtLeast(double min) {
+  return Range{min, std::numeric_limits<double>::infinity(), false, false};
+}
+Range Open(double min, double max) { return Range{min, max, true, true}; }
+Range Closed(double min, double max) { return Range{min, max, false, false}; }
+
+std::string Key::array() const {
+  const size_t at = path.find("[]");
+  return at == std::string::npos ? "" : path.substr(0, at);
+}
+
+std::string ShowValue(const KeyValue& v) {
+  if (const double* d = std::get_if<double>(&v)) return Num(*d);
+  if (const long* l = std::get_if<long>(&v)) return std::to_string(*l);
+  if (const bool* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
+  return "\"" + std::get<std::string>(v) + "\"";
+}
+
+std::string Key::DefaultText() const {
+  if (!default_text.empty()) return default_text;
+  if (need == Need::kRequired) return "required";
+  if (need == Need::kWithTable) return "required in [" + path.substr(0, path.rfind('.')) + "]";
+  // What a Case holds before the key is read: Params' own defaults, declared in engine/params.h.
+  Case c;
+  c.params.phases.resize(1);
+  c.params.fills.resize(1);
+  c.params.events.resize(1);
+  return ShowValue(get(c, 0));
+}
+
+const std::vector<Key>& CaseKeys() {
+  static const std::vector<Key> keys = MakeKeys();
   return keys;
+}
+
+const Key* FindKey(const std::string& path) {
+  for (const Key& k : CaseKeys())
+    if (k.path == path) return &k;
+  return nullptr;
 }
 
 std::string CaseKeysMarkdown() {
   static const char* kTypeNames[] = {"number", "integer", "boolean", "string"};
   std::ostringstream out;
-  out << "| key | type | unit | default | meaning |\n| --- | --- | --- | --- | --- |\n";
-  for (const KeySpec& k : CaseKeys())
+  out << "| key | type | unit | default | accepts | meaning |\n"
+         "| --- | --- | --- | --- | --- | --- |\n";
+  for (const Key& k : CaseKeys()) {
+    std::string accepts;
+    if (k.type == KeyType::kInteger)
+      accepts = k.range.Text("whole number");
+    else if (k.type == KeyType::kNumber && k.range.Bounded())
+      accepts = k.range.Text();
+    for (const std::string& c : k.choices)
+      accepts += (accepts.empty() ? "" : ", ") + ("\"" + c + "\"");
     out << "| `" << k.path << "` | " << kTypeNames[static_cast<int>(k.type)] << " | " << k.unit
-        << " | " << k.default_text << " | " << k.description << " |\n";
+        << " | " << k.DefaultText() << " | " << accepts << " | " << k.meaning << " |\n";
+  }
   return out.str();
 }
 

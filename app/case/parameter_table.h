@@ -1,23 +1,87 @@
 #pragma once
-// Every key a case file may hold, declared once: the loader checks files against this table,
-// and `droplab keys` prints it as the reference in cases/README.md.
+// Every key a case file may hold, declared once, with its type, unit, default, allowed range and
+// meaning, and where its value lives in a Case. The case loader reads and checks files through
+// this table, `droplab keys` prints it (cases/README.md), and the Parameters panel draws its
+// sliders from the keys that have a widget. Adding a parameter is one entry in
+// parameter_table.cpp.
+#include <functional>
+#include <limits>
+#include <optional>
 #include <string>
+#include <variant>
 #include <vector>
+
+#include "engine/params.h"
 
 namespace droplab {
 
-enum class KeyType { kNumber, kInteger, kBool, kString };
+class Solver;
 
-struct KeySpec {
-  std::string path;  // dotted; "[]" marks an element of an array of tables
-  KeyType type;
-  std::string unit;
-  std::string default_text;  // "required", or the value used when the key is left out
-  std::string description;
+// A case as loaded: the engine's parameters and what only the application uses.
+struct Case {
+  std::string path;
+  std::string name;  // file name without folder and extension
+  Params params;
+  double memory_limit_bytes = 0;  // limits.memory_gb: a case estimated above it is refused
 };
 
-const std::vector<KeySpec>& CaseKeys();
+enum class KeyType { kNumber, kInteger, kBool, kString };
+using KeyValue = std::variant<double, long, bool, std::string>;
+
+// The numbers a key accepts: between min and max, each end open or closed.
+struct Range {
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool min_open = false, max_open = false;
+  bool Contains(double v) const;
+  bool Bounded() const;  // not the whole real line
+  // "a positive number", "a number >= 0", "a number in (0, 180)": for messages and the table.
+  std::string Text(const std::string& noun = "number") const;
+};
+Range Positive();
+Range AtLeast(double min);
+Range Open(double min, double max);
+Range Closed(double min, double max);
+
+// How the Parameters panel shows a key: a slider from min to max in shown units.
+struct Widget {
+  std::string label;
+  float min = 0, max = 1;
+  double scale = 1;    // shown value = the key's value (SI) * scale
+  std::string format;  // printf format with the unit, e.g. "%.0f deg"
+};
+
+enum class Need { kOptional, kRequired, kWithTable };  // kWithTable: required in its table
+
+struct Key {
+  std::string path;  // dotted; "[]" marks an element of an array of tables
+  KeyType type = KeyType::kNumber;
+  std::string unit;
+  std::string meaning;
+  Need need = Need::kOptional;
+  Range range;                       // numbers and integers
+  std::vector<std::string> choices;  // strings with a fixed set of values
+  // Shown as the default instead of the value a Case starts with, when the default depends on
+  // other keys or the need on other values ("10 v_max", "required for a circle").
+  std::string default_text;
+  // Where the value lives; `element` is the index in its array of tables (0 for other keys).
+  // A setter may throw std::invalid_argument with what was expected (an unknown phase name).
+  std::function<KeyValue(const Case&, int element)> get;
+  std::function<void(Case&, int element, const KeyValue&)> set;
+  // Applies a new value to a running simulation, between steps; empty for keys whose change
+  // needs the case built again from time 0.
+  std::function<void(Solver&, double)> live;
+  std::optional<Widget> widget;  // shown in the Parameters panel
+
+  std::string DefaultText() const;  // "required", the default value, or default_text
+  std::string array() const;        // "fill" for "fill[].radius", else ""
+};
+
+const std::vector<Key>& CaseKeys();
+const Key* FindKey(const std::string& path);
 // The table as Markdown.
 std::string CaseKeysMarkdown();
+// A value as a case file writes it: 1.5, true, "normal".
+std::string ShowValue(const KeyValue& v);
 
 }  // namespace droplab

@@ -17,13 +17,6 @@
 namespace droplab {
 namespace {
 
-struct CheckOptions {
-  std::string case_path;
-  std::vector<std::string> overrides;
-  bool time = false;
-  int threads = 0;
-};
-
 // The timed sample: at least this many steps, and more until this much wall time has passed.
 constexpr int kSampleSteps = 10;
 constexpr double kSampleSeconds = 1.0;
@@ -78,36 +71,7 @@ void PrintTimeEstimate(Solver& solver) {
 
 }  // namespace
 
-int CheckCommand(int argc, char** argv) {
-  CheckOptions o;
-  for (int i = 2; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--set" && i + 1 < argc) {
-      o.overrides.push_back(argv[++i]);
-    } else if (a == "--time") {
-      o.time = true;
-    } else if (a == "--threads" && i + 1 < argc) {
-      char* end = nullptr;
-      const long n = std::strtol(argv[++i], &end, 10);
-      if (*end != '\0' || n < 1 || n > 1024) {
-        std::fprintf(stderr, "droplab: --threads: expected a whole number from 1 to 1024\n");
-        return 1;
-      }
-      o.threads = static_cast<int>(n);
-    } else if (a.rfind("--", 0) == 0) {
-      std::fprintf(stderr, "droplab: check: unknown option or missing value: %s\n", a.c_str());
-      return 1;
-    } else if (o.case_path.empty()) {
-      o.case_path = a;
-    } else {
-      std::fprintf(stderr, "droplab: check: unexpected argument %s\n", a.c_str());
-      return 1;
-    }
-  }
-  if (o.case_path.empty()) {
-    std::fprintf(stderr, "droplab: check: which case? e.g. droplab check cases/wetting.toml\n");
-    return 1;
-  }
+int Check(const CheckOptions& o) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
   Case c;
   std::unique_ptr<Solver> solver;

@@ -128,56 +128,10 @@ int CompareDirs(const fs::path& a, const fs::path& b, fs::path diff_dir, const T
 
 }  // namespace
 
-int CompareCommand(int argc, char** argv) {
-  std::vector<std::string> paths;
-  std::string diff;
-  Tolerance tol;
-  for (int i = 2; i < argc; ++i) {
-    const std::string arg = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "droplab: compare: %s needs a value\n", arg.c_str());
-        std::exit(kUnusable);
-      }
-      return argv[++i];
-    };
-    if (arg == "--diff") {
-      diff = value();
-    } else if (arg == "--max-channel") {
-      const std::string v = value();
-      char* end = nullptr;
-      const long n = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end || n < 0 || n > 255) {
-        std::fprintf(
-            stderr,
-            "droplab: compare: --max-channel: expected a whole number from 0 to 255, got %s\n",
-            v.c_str());
-        return kUnusable;
-      }
-      tol.max_channel = static_cast<int>(n);
-    } else if (arg == "--max-fraction") {
-      const std::string v = value();
-      char* end = nullptr;
-      const double f = std::strtod(v.c_str(), &end);
-      if (v.empty() || *end || !(f >= 0 && f <= 1)) {
-        std::fprintf(stderr,
-                     "droplab: compare: --max-fraction: expected a number from 0 to 1, got %s\n",
-                     v.c_str());
-        return kUnusable;
-      }
-      tol.max_fraction = f;
-    } else if (arg.rfind("--", 0) == 0) {
-      std::fprintf(stderr, "droplab: compare: unknown option %s\n", arg.c_str());
-      return kUnusable;
-    } else {
-      paths.push_back(arg);
-    }
-  }
-  if (paths.size() != 2) {
-    std::fprintf(stderr,
-                 "droplab: compare: expected EXPECTED ACTUAL (two PNGs or two folders of PNGs)\n");
-    return kUnusable;
-  }
+int Compare(const CompareOptions& options) {
+  const Tolerance tol{options.max_channel, options.max_fraction};
+  const std::vector<std::string> paths = {options.expected, options.actual};
+  const std::string& diff = options.diff;
   std::error_code ec;
   const bool dir_a = fs::is_directory(paths[0], ec), dir_b = fs::is_directory(paths[1], ec);
   if (dir_a != dir_b) {

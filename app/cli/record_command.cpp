@@ -28,77 +28,9 @@ namespace {
 std::atomic<bool> g_stop{false};
 void OnInterrupt(int) { g_stop = true; }
 
-struct RecordOptions {
-  std::string case_path;
-  std::vector<std::string> overrides;
-  std::string mode = "phase", overlays = "interface,caption", png_dir, mp4_path;
-  int fps = 30, threads = 0, width = 1280, height = 720;
-  double frame_dt = 0;  // 0: time.output_interval
-  std::optional<WorldRect> zoom;
-};
-
 struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
-
-double Number(const std::string& opt, const std::string& s) {
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || *end != '\0') throw BadInput(opt + ": expected a number, got '" + s + "'");
-  return v;
-}
-
-RecordOptions Parse(int argc, char** argv) {
-  RecordOptions o;
-  for (int i = 2; i < argc; ++i) {
-    const std::string a = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw BadInput(a + ": missing value");
-      return argv[++i];
-    };
-    if (a == "--set")
-      o.overrides.push_back(value());
-    else if (a == "--mode")
-      o.mode = value();
-    else if (a == "--overlay")
-      o.overlays = value();
-    else if (a == "--png")
-      o.png_dir = value();
-    else if (a == "--mp4")
-      o.mp4_path = value();
-    else if (a == "--fps")
-      o.fps = static_cast<int>(Number(a, value()));
-    else if (a == "--frame-dt")
-      o.frame_dt = Number(a, value());
-    else if (a == "--threads")
-      o.threads = static_cast<int>(Number(a, value()));
-    else if (a == "--size") {
-      const std::string v = value();
-      const size_t x = v.find('x');
-      if (x == std::string::npos) throw BadInput("--size: expected WxH, e.g. 1280x720");
-      o.width = static_cast<int>(Number(a, v.substr(0, x)));
-      o.height = static_cast<int>(Number(a, v.substr(x + 1)));
-    } else if (a == "--zoom") {
-      std::istringstream in(value());
-      double c[4];
-      std::string part;
-      for (double& x : c) {
-        if (!std::getline(in, part, ',')) throw BadInput("--zoom: expected X0,Y0,X1,Y1 in metres");
-        x = Number(a, part);
-      }
-      o.zoom = WorldRect{c[0], c[1], c[2], c[3]};
-    } else if (a.rfind("--", 0) == 0) {
-      throw BadInput("unknown option " + a);
-    } else if (o.case_path.empty()) {
-      o.case_path = a;
-    } else {
-      throw BadInput("unexpected argument " + a);
-    }
-  }
-  if (o.case_path.empty())
-    throw BadInput("record: which case? e.g. droplab record cases/wetting.toml");
-  return o;
-}
 
 void CheckWritableFolder(const std::string& dir, const std::string& what) {
   std::error_code ec;
@@ -112,8 +44,7 @@ void CheckWritableFolder(const std::string& dir, const std::string& what) {
 
 }  // namespace
 
-int RecordCommand(int argc, char** argv) {
-  RecordOptions o;
+int Record(RecordOptions o) {
   Case c;
   View view;
   std::unique_ptr<FrameRenderer> renderer;
@@ -122,9 +53,7 @@ int RecordCommand(int argc, char** argv) {
   std::unique_ptr<Solver> solver;
   // Everything that can be refused is refused before the first step.
   try {
-    o = Parse(argc, argv);
     c = LoadCase(o.case_path, o.overrides);
-    if (o.threads < 0) throw BadInput("--threads: expected a positive number");
     if (o.threads > 0) omp_set_num_threads(o.threads);
     if (!ParseColourMode(o.mode, view.mode)) {
       std::string names;
@@ -138,11 +67,7 @@ int RecordCommand(int argc, char** argv) {
       throw BadInput("--overlay: unknown overlay '" + bad +
                      "'; expected a comma-separated list of " + names);
     }
-    if (o.width < 1 || o.height < 1 || o.width > 8192 || o.height > 8192)
-      throw BadInput("--size: width and height must be from 1 to 8192 pixels");
-    if (o.fps < 1 || o.fps > 240) throw BadInput("--fps: expected 1 to 240");
     if (o.frame_dt == 0) o.frame_dt = c.params.output_interval;
-    if (!(o.frame_dt > 0)) throw BadInput("--frame-dt: expected a positive time in seconds");
     if (o.png_dir.empty() && o.mp4_path.empty())
       o.mp4_path = "out/" + c.name + "/" + c.name + ".mp4";
     if (!o.mp4_path.empty() && (o.width % 2 || o.height % 2))

@@ -11,27 +11,12 @@
 
 namespace droplab {
 
-int ValidateCommand(int argc, char** argv) {
-  std::string cases = "cases", out = "out/validate";
-  int threads = 0;
+int Validate(const ValidateOptions& o) {
+  const std::string& cases = o.cases;
+  const std::string& out = o.out;
+  const int threads = o.threads;
   std::vector<const ValidationRun*> chosen;
-  for (int i = 2; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--cases" && i + 1 < argc)
-      cases = argv[++i];
-    else if (a == "--out" && i + 1 < argc)
-      out = argv[++i];
-    else if (a == "--threads" && i + 1 < argc)
-      threads = std::atoi(argv[++i]);
-    else {
-      try {
-        chosen.push_back(&FindValidationRun(a));
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "droplab validate: %s\n", e.what());
-        return 1;
-      }
-    }
-  }
+  for (const std::string& name : o.names) chosen.push_back(&FindValidationRun(name));
   if (chosen.empty())
     for (const ValidationRun& r : ValidationRuns()) chosen.push_back(&r);
 

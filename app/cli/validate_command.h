@@ -1,8 +1,18 @@
 #pragma once
-// `droplab validate [--cases DIR] [--out DIR] [--threads N] [NAME...]`: runs the validation runs
-// (app/case/validation_runs.h) and prints the accuracy and timing tables in Markdown.
+// `droplab validate`: runs the validation runs (app/case/validation_runs.h) and prints the
+// accuracy and timing tables in Markdown.
+#include <string>
+#include <vector>
+
 namespace droplab {
 
-int ValidateCommand(int argc, char** argv);
+struct ValidateOptions {
+  std::string cases = "cases", out = "out/validate";
+  int threads = 0;
+  std::vector<std::string> names;  // empty: every run
+};
+
+// 0 when every run ran (whatever its accuracy), else the exit code of the last that failed.
+int Validate(const ValidateOptions& options);
 
 }  // namespace droplab

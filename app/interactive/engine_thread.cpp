@@ -1,6 +1,9 @@
 #include "app/interactive/engine_thread.h"
 
 #include <chrono>
+#include <stdexcept>
+
+#include "app/case/parameter_table.h"
 
 namespace droplab {
 namespace {
@@ -27,6 +30,11 @@ EngineThread::~EngineThread() {
 }
 
 void EngineThread::Send(EngineCommand c) {
+  if (c.kind == EngineCommand::kSet) {
+    const Key* key = FindKey(c.key);
+    if (key == nullptr || !key->live)
+      throw std::invalid_argument(c.key + " is not a key that can change while the case runs");
+  }
   {
     std::lock_guard lock(mutex_);
     commands_.push_back(std::move(c));
@@ -79,21 +87,8 @@ void EngineThread::Apply(const EngineCommand& c) {
       pending_steps_ = 0;
       paused_ = true;
       break;
-    case EngineCommand::kSetContactAngle:
-      for (int s = 0; s < 4; ++s)
-        if (c.side < 0 || c.side == s) solver_->SetContactAngle(s, c.value);
-      republish_ = true;
-      break;
-    case EngineCommand::kSetSurfaceTension:
-      solver_->SetSurfaceTension(c.value);
-      republish_ = true;
-      break;
-    case EngineCommand::kSetDamping:
-      solver_->SetDamping(c.value);
-      republish_ = true;
-      break;
-    case EngineCommand::kSetShearPeak:
-      solver_->SetShearPeak(c.value);
+    case EngineCommand::kSet:
+      FindKey(c.key)->live(*solver_, c.value);  // checked by Send
       republish_ = true;
       break;
   }

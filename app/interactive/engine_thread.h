@@ -19,22 +19,14 @@
 namespace droplab {
 
 struct EngineCommand {
-  enum Kind {
-    kPause,
-    kResume,
-    kStep,
-    kRunUntil,
-    kReset,
-    kSetContactAngle,
-    kSetSurfaceTension,
-    kSetDamping,
-    kSetShearPeak
-  };
-  EngineCommand(Kind k, double v = 0, int s = -1, std::shared_ptr<const Params> p = nullptr)
-      : kind(k), value(v), side(s), params(std::move(p)) {}
+  enum Kind { kPause, kResume, kStep, kRunUntil, kReset, kSet };
+  EngineCommand(Kind k, double v = 0, std::shared_ptr<const Params> p = nullptr)
+      : kind(k), value(v), params(std::move(p)) {}
+  // kSet: a live key of the parameter table (app/case/parameter_table.h) to `value`, in its unit.
+  EngineCommand(std::string k, double v) : kind(kSet), value(v), key(std::move(k)) {}
   Kind kind;
-  double value;                          // time for kRunUntil, degrees, N/m, 1/s, m/s
-  int side;                              // kSetContactAngle: a Side, or -1 for every wall
+  double value;  // kRunUntil: the time; kSet: the key's new value
+  std::string key;
   std::shared_ptr<const Params> params;  // kReset: the case to start again from
 };
 
@@ -55,6 +47,7 @@ class EngineThread {
   EngineThread(Params params, bool start_paused, bool publish_while_running = true);
   ~EngineThread();  // stops and joins
 
+  // Throws std::invalid_argument for a kSet of a key without a live setter.
   void Send(EngineCommand c);
   EngineStatus Status() const;
   // The newest snapshot (a copy); published after every step while paused or single-stepping,

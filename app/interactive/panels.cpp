@@ -19,6 +19,23 @@ std::string Str(double v) {
 
 const char* kCases[] = {"tank", "wetting", "shear"};
 
+std::string Lowercase(std::string s) {
+  if (!s.empty()) s[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(s[0])));
+  return s;
+}
+
+// The unit a widget shows, the last word of its format ("%.2f um" -> "um").
+std::string ShownUnit(const Widget& w) { return w.format.substr(w.format.rfind(' ') + 1); }
+
+// Whether the case has the element a key of an array of tables is shown for (the first).
+bool HasElement(const Params& p, const Key& k) {
+  const std::string a = k.array();
+  if (a == "phases") return !p.phases.empty();
+  if (a == "fill") return !p.fills.empty();
+  if (a == "events") return !p.events.empty();
+  return true;
+}
+
 }  // namespace
 
 Panels::Panels(EngineThread& engine, View& view) : engine_(engine), view_(view) {
@@ -34,11 +51,14 @@ void Panels::ResetTo(const std::string& case_path, const std::vector<std::string
     std::snprintf(case_file_, sizeof case_file_, "%s", case_path.c_str());
   }
   live_.clear();
-  contact_angle_ = static_cast<float>(params.ShownContactAngle());
-  sigma_ = static_cast<float>(params.sigma);
-  damping_ = static_cast<float>(params.damping_rate);
-  shear_peak_ = params.events.empty() ? 0.0f : static_cast<float>(params.events.front().peak_speed);
-  dx_um_ = static_cast<float>(params.dx * 1e6);
+  sliders_.clear();
+  Case c;
+  c.params = params;
+  for (const Key& k : CaseKeys())
+    if (k.widget)
+      sliders_[k.path] = HasElement(params, k)
+                             ? static_cast<float>(std::get<double>(k.get(c, 0)) * k.widget->scale)
+                             : 0.0f;
   frame_interval_ = params.output_interval;
   frame_interval_ms_ = static_cast<float>(frame_interval_ * 1e3);
   plots_.Clear();
@@ -70,9 +90,9 @@ void Panels::TrackSlider(const std::string& label, const std::string& value, flo
   w.frame_x1 = w.min.x + ImGui::CalcItemWidth();  // the frame; the label follows it
 }
 
-void Panels::Send(const EngineCommand& c, bool live) {
+void Panels::Send(const EngineCommand& c) {
   engine_.Send(c);
-  if (live) live_.insert_or_assign(static_cast<int>(c.kind), c);
+  live_.insert_or_assign(c.key, c);
 }
 
 void Panels::BeginWindow(const char* title, bool right) {
@@ -125,7 +145,7 @@ void Panels::Draw(const EngineStatus& status, const Diagnostics& reference) {
 void Panels::Load(const std::string& path, const std::vector<std::string>& overrides) {
   try {
     const Case loaded = LoadCase(path, overrides);
-    engine_.Send({EngineCommand::kReset, 0, -1, std::make_shared<Params>(loaded.params)});
+    engine_.Send({EngineCommand::kReset, 0, std::make_shared<Params>(loaded.params)});
     ResetTo(path, overrides, loaded.params);
     view_.case_name = loaded.name;
     Log("loaded " + path);
@@ -154,7 +174,7 @@ void Panels::CasePanel() {
   Track("Load", "");
   ImGui::SameLine();
   if (ImGui::Button("Reset")) {
-    engine_.Send({EngineCommand::kReset, 0, -1, std::make_shared<Params>(params_)});
+    engine_.Send({EngineCommand::kReset, 0, std::make_shared<Params>(params_)});
     ResetTo("", {}, params_);
     Log("reset");
   }
@@ -164,53 +184,46 @@ void Panels::CasePanel() {
 
 void Panels::ParametersPanel() {
   BeginWindow("Parameters", false);
-  // 240 pixels wide: under a degree a pixel, so a drag reaches every whole degree.
   ImGui::PushItemWidth(240);
-  if (ImGui::SliderFloat("Contact angle", &contact_angle_, 1.0f, 179.0f, "%.0f deg")) {
-    Send({EngineCommand::kSetContactAngle, contact_angle_}, true);
-    Log("contact angle " + Str(contact_angle_) + " deg");
-  }
-  TrackSlider("Contact angle", Str(contact_angle_), 1.0f, 179.0f);
-  if (ImGui::SliderFloat("Surface tension", &sigma_, 0.001f, 0.2f, "%.4f N/m")) {
-    Send({EngineCommand::kSetSurfaceTension, sigma_}, true);
-    Log("surface tension " + Str(sigma_) + " N/m");
-  }
-  TrackSlider("Surface tension", Str(sigma_), 0.001f, 0.2f);
-  // The shear flow exists only in cases with a shear event; before it, a new peak is what the
-  // event will impose; after it, the flow is imposed again at once with the new peak.
-  ImGui::BeginDisabled(params_.events.empty());
-  if (ImGui::SliderFloat("Shear peak", &shear_peak_, 0.0f, 3.0f, "%.2f m/s")) {
-    Send({EngineCommand::kSetShearPeak, shear_peak_}, true);
-    Log("shear peak " + Str(shear_peak_) + " m/s");
-  }
+  for (const Key& k : CaseKeys())
+    if (k.widget) ParameterSlider(k);
+  ImGui::PopItemWidth();
+  EndWindow(false);
+}
+
+// One slider of the parameter table. A live key acts on the running simulation as it is dragged
+// (of an array of tables, on every element: the shear peak of every event, the pending ones what
+// they will impose); any other builds the case again from time 0 when let go, keeping the live
+// changes. A key of an array the case does not have is shown disabled.
+void Panels::ParameterSlider(const Key& k) {
+  const Widget& w = *k.widget;
+  float& v = sliders_[k.path];
+  const double si = v * (1 / w.scale);
+  ImGui::BeginDisabled(!HasElement(params_, k));
+  const bool changed = ImGui::SliderFloat(w.label.c_str(), &v, w.min, w.max, w.format.c_str());
   ImGui::EndDisabled();
-  TrackSlider("Shear peak", Str(shear_peak_), 0.0f, 3.0f);
-  if (ImGui::SliderFloat("Damping", &damping_, 0.0f, 2e4f, "%.0f 1/s")) {
-    Send({EngineCommand::kSetDamping, damping_}, true);
-    Log("damping " + Str(damping_) + " 1/s");
-  }
-  TrackSlider("Damping", Str(damping_), 0.0f, 2e4f);
-  // A new particle spacing builds the case again (from time 0), keeping the live changes.
-  ImGui::SliderFloat("Spacing", &dx_um_, 2.0f, 20.0f, "%.2f um");
-  if (ImGui::IsItemDeactivatedAfterEdit()) {
+  if (k.live) {
+    if (changed) {
+      Send({k.path, static_cast<double>(v) * (1 / w.scale)});
+      Log(Lowercase(w.label) + " " + Str(v) + " " + ShownUnit(w));
+    }
+  } else if (ImGui::IsItemDeactivatedAfterEdit()) {
     std::vector<std::string> overrides = overrides_;
-    overrides.push_back("particles.dx=" + Str(dx_um_ * 1e-6));
+    overrides.push_back(k.path + "=" + Str(v * (1 / w.scale)));
     try {
       const Case loaded = LoadCase(case_path_, overrides);
-      engine_.Send({EngineCommand::kReset, 0, -1, std::make_shared<Params>(loaded.params)});
-      for (const auto& [kind, c] : live_) engine_.Send(c);
+      engine_.Send({EngineCommand::kReset, 0, std::make_shared<Params>(loaded.params)});
+      for (const auto& [key, c] : live_) engine_.Send(c);
       params_ = loaded.params;
       plots_.Clear();
       playing_ = false;
-      Log("spacing " + Str(dx_um_) + " um: reset");
+      Log(Lowercase(w.label) + " " + Str(v) + " " + ShownUnit(w) + ": reset");
     } catch (const CaseError& e) {
       Log(std::string("error: ") + e.what());
-      dx_um_ = static_cast<float>(params_.dx * 1e6);
+      v = static_cast<float>(si * w.scale);
     }
   }
-  TrackSlider("Spacing", Str(dx_um_), 2.0f, 20.0f);
-  ImGui::PopItemWidth();
-  EndWindow(false);
+  TrackSlider(w.label, Str(v), w.min, w.max);
 }
 
 void Panels::RunPanel(const EngineStatus& status) {

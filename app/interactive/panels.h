@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/case/parameter_table.h"
 #include "app/interactive/diagnostic_plots.h"
 #include "app/interactive/engine_thread.h"
 #include "render/view.h"
@@ -62,7 +63,8 @@ class Panels {
  private:
   void Track(const std::string& label, const std::string& value);
   void TrackSlider(const std::string& label, const std::string& value, float v_min, float v_max);
-  void Send(const EngineCommand& c, bool live);
+  void Send(const EngineCommand& c);
+  void ParameterSlider(const Key& key);
   void Load(const std::string& path, const std::vector<std::string>& overrides);
   void CasePanel();
   void ParametersPanel();
@@ -80,9 +82,10 @@ class Panels {
   Params params_;
   std::string case_path_;
   std::vector<std::string> overrides_;  // the case's `--set`-style overrides
-  // The live changes since the case was loaded, by command kind: a new resolution replays them.
-  std::map<int, EngineCommand> live_;
-  float contact_angle_ = 60, sigma_ = 0.05f, damping_ = 0, shear_peak_ = 0, dx_um_ = 5;
+  // The live changes since the case was loaded, by key: a case built again replays them.
+  std::map<std::string, EngineCommand> live_;
+  // The Parameters panel's sliders, by key, in shown units (the table's widget scale).
+  std::map<std::string, float> sliders_;
   char case_file_[256] = "";
   float until_ms_ = 0;
   float frame_interval_ms_ = 0;  // as shown

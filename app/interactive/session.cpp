@@ -229,7 +229,7 @@ class Session {
                                                /*publish_while_running=*/false);
       panels_ = std::make_unique<Panels>(*engine_, view_);
     } else {
-      engine_->Send({EngineCommand::kReset, 0, -1, std::make_shared<Params>(c.params)});
+      engine_->Send({EngineCommand::kReset, 0, std::make_shared<Params>(c.params)});
     }
     panels_->ResetTo(path, overrides, c.params);
     panels_->Log("loaded " + path);
@@ -489,40 +489,13 @@ class Session {
 
 }  // namespace
 
-int SessionCommand(int argc, char** argv) {
-  std::string script, out = "out/session";
-  std::vector<std::string> overrides;
-  int width = 1280, height = 720;
-  for (int i = 2; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--out" && i + 1 < argc) {
-      out = argv[++i];
-    } else if (a == "--set" && i + 1 < argc) {
-      overrides.push_back(argv[++i]);
-    } else if (a == "--size" && i + 1 < argc) {
-      if (std::sscanf(argv[++i], "%dx%d", &width, &height) != 2 || width < 2 || height < 2 ||
-          width > 8192 || height > 8192 || width % 2 || height % 2) {
-        std::fprintf(stderr, "droplab: --size: expected WxH, even, 2 to 8192\n");
-        return 1;
-      }
-    } else if (script.empty() && a.rfind("--", 0) != 0) {
-      script = a;
-    } else {
-      std::fprintf(stderr, "droplab: session: unexpected argument %s\n", a.c_str());
-      return 1;
-    }
-  }
-  if (script.empty()) {
-    std::fprintf(
-        stderr,
-        "droplab: session: which script? e.g. droplab session cases/sessions/teaching.session\n");
-    return 1;
-  }
+int RunSession(const SessionOptions& o) {
+  const std::string& script = o.script;
   try {
     std::ifstream in(script);
     if (!in) throw ScriptError(script + ": cannot open the script");
     const std::vector<ScriptLine> lines = ParseScript(in, script);
-    Session session(script, width, height, out, overrides);
+    Session session(script, o.width, o.height, o.out, o.overrides);
     const auto start = std::chrono::steady_clock::now();
     session.Run(lines);
     session.PrintSummary(

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -198,6 +199,52 @@ TEST(CaseFile, PaperCasesMatchTheirParticleCounts) {
     EXPECT_EQ(s.state().n_fluid, e.fluid) << e.name;
     EXPECT_EQ(s.state().n_wall(), e.wall) << e.name;
   }
+}
+
+// Every bound in the parameter table is enforced by the loader, with the key and the bound in
+// the message: a value just outside each one is refused.
+TEST(CaseFile, EveryBoundOfTheTableIsEnforced) {
+  int checked = 0;
+  for (const Key& k : CaseKeys()) {
+    if (k.type != KeyType::kNumber && k.type != KeyType::kInteger) continue;
+    if (!k.range.Bounded()) continue;
+    SCOPED_TRACE(k.path);
+    const double outside = std::isfinite(k.range.min)
+                               ? (k.range.min_open ? k.range.min : k.range.min - 1)
+                               : (k.range.max_open ? k.range.max : k.range.max + 1);
+    std::string value = std::to_string(outside);
+    if (k.type == KeyType::kInteger) value = std::to_string(static_cast<long>(outside));
+    std::string key = k.path;
+    if (const size_t at = key.find("[]"); at != std::string::npos) key.replace(at, 2, ".0");
+    std::string message;
+    try {
+      // The wetting case has all four walls; only the shear case has an event.
+      LoadCase(test::CasePath(k.array() == "events" ? "shear" : "wetting"), {key + "=" + value});
+    } catch (const CaseError& e) {
+      message = e.what();
+    }
+    EXPECT_NE(message.find(k.path), std::string::npos) << message;
+    EXPECT_NE(message.find(k.range.Text(k.type == KeyType::kInteger ? "whole number" : "number")),
+              std::string::npos)
+        << message;
+    ++checked;
+  }
+  EXPECT_GE(checked, 20);
+}
+
+// What `droplab keys` prints is the table: every key once, with its default.
+TEST(CaseFile, KeysTableListsEveryKeyWithItsDefault) {
+  const std::string md = CaseKeysMarkdown();
+  for (const Key& k : CaseKeys()) {
+    const std::string row = "| `" + k.path + "` |";
+    const size_t at = md.find(row);
+    ASSERT_NE(at, std::string::npos) << k.path;
+    EXPECT_EQ(md.find(row, at + 1), std::string::npos) << k.path << " twice";
+    EXPECT_NE(md.find(k.DefaultText(), at), std::string::npos) << k.path;
+  }
+  // Defaults are Params' own (engine/params.h), not a copy.
+  EXPECT_EQ(FindKey("particles.h_over_dx")->DefaultText(), "1.5");
+  EXPECT_EQ(FindKey("surface.wall_colour")->DefaultText(), "\"contact_angle\"");
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // droplab check: what a run would be, without running it; the same refusals as run.
 #include <gtest/gtest.h>
 
-#include "app/cli/check_command.h"
+#include "app/cli/command_line.h"
 #include "support/capture.h"
 #include "support/test_paths.h"
 
@@ -12,7 +12,7 @@ test::Captured Check(std::vector<std::string> args) {
   args.insert(args.begin(), {"droplab", "check"});
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
-  return test::Capture([&] { return CheckCommand(static_cast<int>(argv.size()), argv.data()); });
+  return test::Capture([&] { return Main(static_cast<int>(argv.size()), argv.data()); });
 }
 
 TEST(Check, PrintsWhatTheRunWouldBe) {

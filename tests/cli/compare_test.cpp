@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "app/cli/compare_command.h"
+#include "app/cli/command_line.h"
 #include "golden/tolerance.h"
 #include "render/colour_maps.h"
 #include "render/frame_renderer.h"
@@ -66,7 +66,7 @@ Outcome Compare(std::vector<std::string> args) {
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   const test::Captured c =
-      test::Capture([&] { return CompareCommand(static_cast<int>(argv.size()), argv.data()); });
+      test::Capture([&] { return Main(static_cast<int>(argv.size()), argv.data()); });
   return {c.code, c.out, c.err};
 }
 

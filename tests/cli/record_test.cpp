@@ -16,7 +16,7 @@ extern "C" {
 #include <libavformat/avformat.h>
 }
 
-#include "app/cli/record_command.h"
+#include "app/cli/command_line.h"
 #include "support/capture.h"
 #include "support/test_paths.h"
 
@@ -29,7 +29,7 @@ int Record(std::vector<std::string> args) {
   args.insert(args.begin(), {"droplab", "record", test::CasePath("wetting")});
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
-  return RecordCommand(static_cast<int>(argv.size()), argv.data());
+  return Main(static_cast<int>(argv.size()), argv.data());
 }
 
 std::string Slurp(const fs::path& p) {
@@ -87,7 +87,7 @@ TEST_P(RecordBadInput, IsRefusedBeforeTheSimulationStarts) {
 INSTANTIATE_TEST_SUITE_P(
     Kinds, RecordBadInput,
     ::testing::Values(
-        Bad{"mode", {"--mode", "rainbow", "--mp4", "OUT"}, "--mode: unknown mode 'rainbow'"},
+        Bad{"mode", {"--mode", "rainbow", "--mp4", "OUT"}, "--mode: expected one of phase, normal"},
         Bad{"overlay",
             {"--overlay", "interface,glitter", "--mp4", "OUT"},
             "unknown overlay 'glitter'"},

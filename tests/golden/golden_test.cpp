@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <set>
 
-#include "app/interactive/session.h"
+#include "app/cli/command_line.h"
 #include "golden/tolerance.h"
 #include "video/image_compare.h"
 
@@ -37,7 +37,7 @@ fs::path RunGoldenSession(const std::string& name, const std::string& tag,
   args.insert(args.end(), extra.begin(), extra.end());
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
-  const int code = SessionCommand(static_cast<int>(argv.size()), argv.data());
+  const int code = Main(static_cast<int>(argv.size()), argv.data());
   fs::current_path(here);
   EXPECT_EQ(code, 0) << name << ".session failed";
   return out;

@@ -44,7 +44,7 @@ TEST(EngineThread, PauseStopsTimeAndStepAdvancesExactlyOne) {
 
 TEST(EngineThread, ContactAngleReachesTheSolverBetweenSteps) {
   EngineThread engine(Wetting(), /*start_paused=*/true);
-  engine.Send({EngineCommand::kSetContactAngle, 120.0});
+  engine.Send({"surface.contact_angle", 120.0});
   engine.Send({EngineCommand::kStep});
   engine.WaitIdle();
   const Params p = engine.CurrentParams();
@@ -73,7 +73,7 @@ TEST(EngineThread, RunUntilPastTheEndStopsAtTheEnd) {
 TEST(EngineThread, ShearPeakReachesThePendingEvent) {
   Params p = LoadCase(test::CasePath("shear")).params;
   EngineThread engine(p, /*start_paused=*/true);
-  engine.Send({EngineCommand::kSetShearPeak, 0.5});
+  engine.Send({"events[].peak_speed", 0.5});
   engine.WaitIdle();
   ASSERT_EQ(engine.CurrentParams().events.size(), 1u);
   EXPECT_EQ(engine.CurrentParams().events[0].peak_speed, 0.5);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <stb_image.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -36,12 +37,11 @@ Result RunScript(const std::string& name, std::string script, const fs::path& ou
   const fs::path file = fs::temp_directory_path() / (name + ".session");
   std::ofstream(file) << script;
   fs::remove_all(out);
-  std::vector<std::string> args = {"droplab", "session", file.string(), "--size",
-                                   size,      "--out",   out.string()};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  const test::Captured c =
-      test::Capture([&] { return SessionCommand(static_cast<int>(argv.size()), argv.data()); });
+  SessionOptions options;
+  options.script = file.string();
+  options.out = out.string();
+  std::sscanf(size.c_str(), "%dx%d", &options.width, &options.height);
+  const test::Captured c = test::Capture([&] { return RunSession(options); });
   return {c.code, c.err};
 }
 
