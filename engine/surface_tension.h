@@ -27,7 +27,7 @@ void ColourNormals(const Params& params, const PairList& pairs, State& state);
 // first-layer particle's neighbours and pull its curvature towards 0, so the interface next to
 // the wall holds less than its share of the capillary pressure and bulges out into a foot: the
 // 120 degree drop's first fluid layer then spreads about one particle further at each end than
-// its cap (contact length +5.2 % at the paper's resolution; -0.8 % without them). Left out,
+// its cap (README, "Where the method differs", has the measured effect). Left out,
 // CSPM renormalises over the fluid neighbours, whose normals carry the curvature, and the
 // contact angle still enters through the turned first layer and the wall colour.
 void Curvature(const PairList& pairs, bool from_walls, State& state);

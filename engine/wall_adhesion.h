@@ -15,12 +15,7 @@
 //    smoothed colour of the last step (colour_fit.h), 1/2 + (signed distance to the 0.5 level)
 //    / dx, clamped to [0, 1]. tests/engine/wall_colour_test.cpp checks that a straight interface
 //    comes out continued exactly.
-//    Measured at the paper's resolution, against the rule it replaced (the shift counted from
-//    the wall surface, a weighted-mean reading cut at 0.5), both with the tank's background
-//    pressure: the 30 degree tank's wall rise from 8 to 10 % short to +0.4 %, the 60 and 120
-//    degree tanks from -0.1 / -1.4 % to -2 / -3 %, the 120 degree drop's contact length from
-//    +3.1 % to +5.2 % (README, Accuracy; both with the wall particles summed into the curvature,
-//    as METHOD.md has it).
+//    What it changes in the validation runs is in the README, "Where the method differs".
 // 2. Contact-line particles are fluid particles with a reliable normal and a wall particle within
 //    the kernel support. Where the curvature sums wall particles (Params::curvature_from_walls,
 //    off by default: surface_tension.h), those that take part in it are exactly the ones with a
@@ -44,8 +39,7 @@ void AssignWallColour(const Params& params, const CubicSpline2D& kernel, const C
 
 // Turns the normal n to the contact angle; returns n unchanged where n is parallel to nhat_w
 // (no in-wall direction to turn towards) or zero.
-Vec2 TurnToContactAngle(const Vec2& n, const Vec2& wall_normal, double cos_theta,
-                        double sin_theta);
+Vec2 TurnToContactAngle(const Vec2& n, const Vec2& wall_normal, double cos_theta, double sin_theta);
 
 // Rewrites normal and unit_normal of the wall particles that contact-line particles reach (if
 // turn_walls: only the curvature reads them, and only when it sums wall particles), and of the

@@ -1,6 +1,6 @@
 // The case-file loader with --set overrides. Input: any number of leading lines
 // "--set KEY=VALUE", then the text of a case file. Every input must load or be refused with
-// CaseError; nothing else may escape, and nothing may be allocated for the particles.
+// InputError; nothing else may escape, and nothing may be allocated for the particles.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -20,7 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const droplab::Case c = droplab::LoadCaseText(text, "fuzz.toml", sets);
     (void)droplab::EstimateCase(c.params);
-  } catch (const droplab::CaseError&) {
+  } catch (const droplab::InputError&) {
   }
   return 0;
 }

@@ -1,4 +1,4 @@
-// The session-script reader: every input is a list of valid commands or a ScriptError.
+// The session-script reader: every input is a list of valid commands or a InputError.
 #include <cstddef>
 #include <cstdint>
 #include <sstream>
@@ -11,7 +11,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     for (const droplab::ScriptLine& line : droplab::ParseScript(in, "fuzz.session"))
       if (line.words.empty()) __builtin_trap();  // ParseScript promises words
-  } catch (const droplab::ScriptError&) {
+  } catch (const droplab::InputError&) {
   }
   return 0;
 }

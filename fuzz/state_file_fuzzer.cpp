@@ -1,5 +1,5 @@
 // The state-file reader behind --restart, against a small walled box of two phases: every
-// input is a state or a CaseError naming the line.
+// input is a state or a InputError naming the line.
 #include <cstddef>
 #include <cstdint>
 #include <sstream>
@@ -54,7 +54,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const droplab::State s = droplab::ReadState(in, "fuzz_state.csv", params);
     if (s.n_fluid <= 0) __builtin_trap();  // a state has particles
-  } catch (const droplab::CaseError&) {
+  } catch (const droplab::InputError&) {
   }
   return 0;
 }

@@ -32,7 +32,7 @@ std::string Where(const std::string& file, const toml::node* n) {
 
 [[noreturn]] void Fail(const std::string& file, const toml::node* n, const std::string& key,
                        const std::string& what) {
-  throw CaseError(Where(file, n) + ": " + key + ": " + what);
+  throw InputError(Where(file, n) + ": " + key + ": " + what);
 }
 
 std::string Show(const toml::node& n) {
@@ -88,7 +88,7 @@ void CheckKnownKeys(const std::string& file, const toml::table& t, const std::st
 void ApplyOverride(toml::table& root, const std::string& text) {
   const size_t eq = text.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw CaseError("--set " + text + ": expected KEY=VALUE, e.g. --set surface.contact_angle=45");
+    throw InputError("--set " + text + ": expected KEY=VALUE, e.g. --set surface.contact_angle=45");
   const std::string key = text.substr(0, eq), value = text.substr(eq + 1);
   const std::string source = "--set " + text;
   toml::table parsed;
@@ -99,7 +99,7 @@ void ApplyOverride(toml::table& root, const std::string& text) {
     try {
       parsed = toml::parse("v = \"" + value + "\"", source);
     } catch (const toml::parse_error&) {
-      throw CaseError(source + ": the value is neither TOML nor a plain word");
+      throw InputError(source + ": the value is neither TOML nor a plain word");
     }
   }
   std::vector<std::string> parts;
@@ -114,15 +114,15 @@ void ApplyOverride(toml::table& root, const std::string& text) {
       char* end = nullptr;
       const long idx = std::strtol(parts[k].c_str(), &end, 10);
       if (*end != '\0' || idx < 0 || idx >= static_cast<long>(a->size()))
-        throw CaseError(source + ": " + parts[k] + " is not an element of this array (0 to " +
-                        std::to_string(a->size()) + " - 1)");
+        throw InputError(source + ": " + parts[k] + " is not an element of this array (0 to " +
+                         std::to_string(a->size()) + " - 1)");
       cur = a->get(static_cast<size_t>(idx));
     } else {
-      throw CaseError(source + ": " + parts[k] + " is not a table");
+      throw InputError(source + ": " + parts[k] + " is not a table");
     }
   }
   toml::table* t = cur->as_table();
-  if (t == nullptr) throw CaseError(source + ": the key's parent is not a table");
+  if (t == nullptr) throw InputError(source + ": the key's parent is not a table");
   toml::node* v = parsed.get("v");
   t->insert_or_assign(parts.back(), *v);
   g_set_sources[t->get(parts.back())] = source;
@@ -364,16 +364,16 @@ void CheckResources(const std::string& file, const toml::node* limit_node, const
     << e.wall << " wall particles, about " << e.bytes / 1e9 << " GB, over the limit of "
     << c.memory_limit_bytes / 1e9 << " GB" << (limit_node ? "" : " (half this machine's memory)")
     << "; raise limits.memory_gb if that is meant";
-  throw CaseError(Where(file, limit_node) + ": " + o.str());
+  throw InputError(Where(file, limit_node) + ": " + o.str());
 }
 
 }  // namespace
 
 Case LoadCase(const std::string& path, const std::vector<std::string>& overrides) {
-  if (!std::filesystem::exists(path)) throw CaseError(path + ": no such case file");
+  if (!std::filesystem::exists(path)) throw InputError(path + ": no such case file");
   std::ifstream in(path, std::ios::binary);
   if (!in || std::filesystem::is_directory(path))
-    throw CaseError(path + ": cannot read the case file");
+    throw InputError(path + ": cannot read the case file");
   const std::string text((std::istreambuf_iterator<char>(in)), {});
   return LoadCaseText(text, path, overrides);
 }
@@ -387,7 +387,7 @@ Case LoadCaseText(const std::string& text, const std::string& path,
     std::ostringstream o;
     o << path << ":" << e.source().begin.line << ":" << e.source().begin.column
       << ": not valid TOML: " << e.description();
-    throw CaseError(o.str());
+    throw InputError(o.str());
   }
   g_set_sources.clear();
   for (const std::string& o : overrides) ApplyOverride(root, o);
@@ -409,7 +409,7 @@ void CheckOutputInterval(const std::string& what, double interval, const StepLim
   o << what << ": " << interval << " s is shorter than the first time step, " << first.Min()
     << " s (the " << first.Limiting() << " limit): every step would be cut to land on an output; "
     << "expected at least " << first.Min() << " s";
-  throw CaseError(o.str());
+  throw InputError(o.str());
 }
 
 }  // namespace droplab

@@ -1,20 +1,17 @@
 #pragma once
 // Reading a case file (TOML, keys in parameter_table.cpp and cases/README.md) into Params.
-// Every check happens here, before any step: a bad file throws CaseError whose message names
+// Every check happens here, before any step: a bad file throws InputError whose message names
 // the file, the line, the key and what was expected.
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "app/case/input_error.h"
 #include "app/case/parameter_table.h"
 #include "engine/params.h"
 #include "engine/time_step.h"
 
 namespace droplab {
-
-struct CaseError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 // `overrides` are "dotted.key=VALUE" strings from --set; VALUE is read as TOML (a bare word that
 // is not valid TOML is taken as a string), and array elements are addressed by index

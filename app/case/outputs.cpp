@@ -102,8 +102,8 @@ void WriteSummary(const std::string& path, const RunSummary& s) {
   std::ostringstream o;
   o << "{\n  \"case\": " << JsonString(s.case_name)
     << ",\n  \"case_file\": " << JsonString(s.case_path)
-    << ",\n  \"status\": " << JsonString(s.status) << ",\n  \"message\": " << JsonString(s.message)
-    << ",\n  \"particles\": {";
+    << ",\n  \"status\": " << JsonString(RunStatusName(s.status))
+    << ",\n  \"message\": " << JsonString(s.message) << ",\n  \"particles\": {";
   for (size_t k = 0; k < s.particles.size(); ++k)
     o << (k ? ", " : "") << JsonString(s.particles[k].first) << ": " << s.particles[k].second;
   o << "},\n  \"dx\": " << Json(s.dx) << ",\n  \"sound_speed\": " << Json(s.sound_speed)
@@ -120,6 +120,30 @@ void WriteSummary(const std::string& path, const RunSummary& s) {
     << ",\n  \"equilibrium_undefined_rows\": " << JsonObject(s.equilibrium.undefined, "  ")
     << ",\n  \"reference\": " << JsonObject(s.reference, "  ") << "\n}\n";
   WriteFileAtomically(path, o.str());
+}
+
+const char* RunStatusName(RunStatus s) {
+  switch (s) {
+    case RunStatus::kDone:
+      return "done";
+    case RunStatus::kInterrupted:
+      return "interrupted";
+    case RunStatus::kBlewUp:
+      return "blew_up";
+  }
+  return "";
+}
+
+int ExitCode(RunStatus s) {
+  switch (s) {
+    case RunStatus::kDone:
+      return 0;
+    case RunStatus::kInterrupted:
+      return 130;
+    case RunStatus::kBlewUp:
+      return 3;
+  }
+  return 1;
 }
 
 }  // namespace droplab

@@ -39,8 +39,15 @@ struct Series {
   Window MeanFrom(double from) const;
 };
 
+// How a run ended; summary.json writes it as "done", "interrupted" or "blew_up".
+enum class RunStatus { kDone, kInterrupted, kBlewUp };
+const char* RunStatusName(RunStatus s);
+// The exit code of a command that ran the case: 0, 130 (as for SIGINT), 3.
+int ExitCode(RunStatus s);
+
 struct RunSummary {
-  std::string case_name, case_path, status, message;
+  std::string case_name, case_path, message;
+  RunStatus status = RunStatus::kDone;
   std::vector<std::pair<std::string, int>> particles;  // by phase name, then "wall"
   long long steps = 0;
   double simulated_time = 0, wall_time = 0, particle_steps_per_second = 0;

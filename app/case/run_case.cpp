@@ -36,14 +36,14 @@ int RunCase(const RunOptions& opt, RunSummary* summary_out, Series* series_out) 
   std::string out;
   try {
     c = LoadCase(opt.case_path, opt.overrides);
-    if (opt.threads < 0) throw CaseError("--threads: expected a positive number");
+    if (opt.threads < 0) throw InputError("--threads: expected a positive number");
     if (opt.threads > 0) omp_set_num_threads(opt.threads);
     out = opt.out_dir.empty() ? "out/" + c.name : opt.out_dir;
     if (!opt.restart.empty()) {
       State s = ReadStateFile(opt.restart, c.params);
       if (s.time >= c.params.t_end)
-        throw CaseError(opt.restart + ": the state is at t = " + std::to_string(s.time) +
-                        " s, not before time.end = " + std::to_string(c.params.t_end) + " s");
+        throw InputError(opt.restart + ": the state is at t = " + std::to_string(s.time) +
+                         " s, not before time.end = " + std::to_string(c.params.t_end) + " s");
       solver = std::make_unique<Solver>(c.params, std::move(s), /*resume=*/true);
     } else {
       solver = std::make_unique<Solver>(c.params);
@@ -51,8 +51,8 @@ int RunCase(const RunOptions& opt, RunSummary* summary_out, Series* series_out) 
     CheckOutputInterval("time.output_interval", c.params.output_interval, solver->limits());
     std::error_code ec;
     std::filesystem::create_directories(out, ec);
-    if (ec) throw CaseError(out + ": cannot create the output folder: " + ec.message());
-  } catch (const CaseError& e) {
+    if (ec) throw InputError(out + ": cannot create the output folder: " + ec.message());
+  } catch (const InputError& e) {
     std::fprintf(stderr, "droplab: %s\n", e.what());
     return 1;
   }
@@ -97,16 +97,17 @@ int RunCase(const RunOptions& opt, RunSummary* summary_out, Series* series_out) 
   const OutputTimes outputs(p.output_interval, p.t_end, kStopTolerance * solver->limits().Min());
   const auto t0 = Clock::now();
   double last_report = 0;
-  std::string status = "done", message;
+  RunStatus status = RunStatus::kDone;
+  std::string message;
   while (s.time < p.t_end) {
     if (g_interrupted) {
-      status = "interrupted";
+      status = RunStatus::kInterrupted;
       message = "stopped by SIGINT at t = " + std::to_string(s.time) + " s";
       break;
     }
     const double stop = outputs.NextAfter(s.time);
     if (auto err = solver->Step(stop)) {
-      status = "blew_up";
+      status = RunStatus::kBlewUp;
       message = *err;
       break;
     }
@@ -143,7 +144,7 @@ int RunCase(const RunOptions& opt, RunSummary* summary_out, Series* series_out) 
                  summary.equilibrium_from);
   try {
     // A blown-up state is not worth restarting from; the rows before it stay in series.csv.
-    if (status != "blew_up") WriteStateFile(out + "/state.csv", p, s);
+    if (status != RunStatus::kBlewUp) WriteStateFile(out + "/state.csv", p, s);
     WriteSummary(out + "/summary.json", summary);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "droplab: %s\n", e.what());
@@ -151,17 +152,17 @@ int RunCase(const RunOptions& opt, RunSummary* summary_out, Series* series_out) 
   }
   if (summary_out) *summary_out = summary;
   if (series_out) *series_out = std::move(series);
-  if (status == "blew_up") {
+  if (status == RunStatus::kBlewUp) {
     std::fprintf(stderr, "droplab: %s: the run blew up: %s\n", c.name.c_str(), message.c_str());
     return 3;
   }
-  if (!opt.progress) return status == "interrupted" ? 130 : 0;
+  if (!opt.progress) return ExitCode(status);
   std::fprintf(stderr, "%s: %lld steps in %.1f s (%.3g particle-steps/s on %d threads)%s\n",
                c.name.c_str(), summary.steps, summary.wall_time, summary.particle_steps_per_second,
-               summary.threads, status == "interrupted" ? ", interrupted" : "");
+               summary.threads, status == RunStatus::kInterrupted ? ", interrupted" : "");
   std::printf("%s/series.csv\n%s/summary.json\n", out.c_str(), out.c_str());
-  if (status != "blew_up") std::printf("%s/state.csv\n", out.c_str());
-  return status == "interrupted" ? 130 : 0;
+  if (status != RunStatus::kBlewUp) std::printf("%s/state.csv\n", out.c_str());
+  return ExitCode(status);
 }
 
 }  // namespace droplab

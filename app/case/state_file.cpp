@@ -42,7 +42,7 @@ bool FiniteNumber(const std::string& text, double& v) {
 
 State ReadStateFile(const std::string& path, const Params& p) {
   std::ifstream in(path);
-  if (!in) throw CaseError(path + ": cannot open the state file");
+  if (!in) throw InputError(path + ": cannot open the state file");
   return ReadState(in, path, p);
 }
 
@@ -66,13 +66,13 @@ State ReadState(std::istream& in, const std::string& path, const Params& p) {
       std::string key;
       h >> key;
       if (key == "time" && !(h >> time && std::isfinite(time) && time >= 0))
-        throw CaseError(where + "expected '# time SECONDS', a time >= 0");
+        throw InputError(where + "expected '# time SECONDS', a time >= 0");
       if (key == "step" && !(h >> step && step >= 0))
-        throw CaseError(where + "expected '# step N', N >= 0");
+        throw InputError(where + "expected '# step N', N >= 0");
       continue;
     }
     if (!have_header) {
-      if (line != kHeader) throw CaseError(where + "expected the header " + kHeader);
+      if (line != kHeader) throw InputError(where + "expected the header " + kHeader);
       have_header = true;
       continue;
     }
@@ -80,12 +80,12 @@ State ReadState(std::istream& in, const std::string& path, const Params& p) {
     std::string f[10];
     int k = 0;
     while (k < 10 && std::getline(r, f[k], ',')) ++k;
-    if (k != 9) throw CaseError(where + "expected 9 comma-separated values");
+    if (k != 9) throw InputError(where + "expected 9 comma-separated values");
     double v[9];
     for (int c = 0; c < 9; ++c)
       if (c != 5 && !FiniteNumber(f[c], v[c]))
-        throw CaseError(where + "expected a finite number in column " + std::to_string(c + 1) +
-                        ", got '" + f[c] + "'");
+        throw InputError(where + "expected a finite number in column " + std::to_string(c + 1) +
+                         ", got '" + f[c] + "'");
     Row row;
     row.x = Vec2(v[0], v[1]);
     row.v = Vec2(v[2], v[3]);
@@ -95,18 +95,18 @@ State ReadState(std::istream& in, const std::string& path, const Params& p) {
     row.phase = -1;
     for (size_t q = 0; q < p.phases.size(); ++q)
       if (p.phases[q].name == f[5]) row.phase = static_cast<int>(q);
-    if (row.phase < 0) throw CaseError(where + "no phase named \"" + f[5] + "\" in the case");
-    if (!(row.rho > 0)) throw CaseError(where + "density must be positive");
+    if (row.phase < 0) throw InputError(where + "no phase named \"" + f[5] + "\" in the case");
+    if (!(row.rho > 0)) throw InputError(where + "density must be positive");
     // A particle inside a wall would stop the run at its first step.
     const auto& w = p.walls;
     if ((w[kLeft].present && row.x.x() < p.domain_min.x() - half) ||
         (w[kRight].present && row.x.x() > p.domain_max.x() + half) ||
         (w[kBottom].present && row.x.y() < p.domain_min.y() - half) ||
         (w[kTop].present && row.x.y() > p.domain_max.y() + half))
-      throw CaseError(where + "the particle lies inside a wall of the case");
+      throw InputError(where + "the particle lies inside a wall of the case");
     rows.push_back(row);
   }
-  if (!have_header || rows.empty()) throw CaseError(path + ": no particles in the state file");
+  if (!have_header || rows.empty()) throw InputError(path + ": no particles in the state file");
 
   const State walls = BuildInitialState(p);
   State s;

@@ -17,7 +17,7 @@
 namespace droplab {
 
 void WriteStateFile(const std::string& path, const Params& params, const State& state);
-// Throws CaseError (case_file.h) naming the file and line on bad input.
+// Throws InputError (case_file.h) naming the file and line on bad input.
 State ReadStateFile(const std::string& path, const Params& params);
 // The same from a stream; `path` names it in messages.
 State ReadState(std::istream& in, const std::string& path, const Params& params);

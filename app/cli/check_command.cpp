@@ -79,7 +79,7 @@ int Check(const CheckOptions& o) {
     c = LoadCase(o.case_path, o.overrides);
     solver = std::make_unique<Solver>(c.params);
     CheckOutputInterval("time.output_interval", c.params.output_interval, solver->limits());
-  } catch (const CaseError& e) {
+  } catch (const InputError& e) {
     std::fprintf(stderr, "droplab: %s\n", e.what());
     return 1;
   }

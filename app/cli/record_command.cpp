@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "app/case/case_file.h"
+#include "app/case/input_error.h"
 #include "app/interactive/snapshot_queue.h"
 #include "engine/output_times.h"
 #include "engine/snapshot.h"
@@ -28,16 +29,12 @@ namespace {
 std::atomic<bool> g_stop{false};
 void OnInterrupt(int) { g_stop = true; }
 
-struct BadInput : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
 void CheckWritableFolder(const std::string& dir, const std::string& what) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   const std::string probe = dir + "/.droplab_write_test";
   std::ofstream f(probe);
-  if (ec || !f) throw BadInput(what + ": cannot write to the folder " + dir);
+  if (ec || !f) throw InputError(what + ": cannot write to the folder " + dir);
   f.close();
   std::filesystem::remove(probe, ec);
 }
@@ -58,20 +55,20 @@ int Record(RecordOptions o) {
     if (!ParseColourMode(o.mode, view.mode)) {
       std::string names;
       for (const char* n : kColourModeNames) names += std::string(names.empty() ? "" : ", ") + n;
-      throw BadInput("--mode: unknown mode '" + o.mode + "'; expected one of " + names);
+      throw InputError("--mode: unknown mode '" + o.mode + "'; expected one of " + names);
     }
     std::string bad;
     if (!ParseOverlays(o.overlays, view.overlays, bad)) {
       std::string names;
       for (const char* n : kOverlayNames) names += std::string(names.empty() ? "" : ", ") + n;
-      throw BadInput("--overlay: unknown overlay '" + bad +
-                     "'; expected a comma-separated list of " + names);
+      throw InputError("--overlay: unknown overlay '" + bad +
+                       "'; expected a comma-separated list of " + names);
     }
     if (o.frame_dt == 0) o.frame_dt = c.params.output_interval;
     if (o.png_dir.empty() && o.mp4_path.empty())
       o.mp4_path = "out/" + c.name + "/" + c.name + ".mp4";
     if (!o.mp4_path.empty() && (o.width % 2 || o.height % 2))
-      throw BadInput("--size: an MP4 needs an even width and height");
+      throw InputError("--size: an MP4 needs an even width and height");
     view.width = o.width;
     view.height = o.height;
     view.case_name = c.name;
@@ -84,10 +81,10 @@ int Record(RecordOptions o) {
       const WorldRect d = DomainWithWalls(TakeSnapshot(*solver));
       const WorldRect& z = *o.zoom;
       if (!(z.x1 > z.x0 && z.y1 > z.y0) || z.x0 < d.x0 || z.y0 < d.y0 || z.x1 > d.x1 || z.y1 > d.y1)
-        throw BadInput("--zoom: the rectangle must lie inside the domain and its walls, [" +
-                       std::to_string(d.x0) + ", " + std::to_string(d.x1) + "] x [" +
-                       std::to_string(d.y0) + ", " + std::to_string(d.y1) +
-                       "] m, with X0 < X1, Y0 < Y1");
+        throw InputError("--zoom: the rectangle must lie inside the domain and its walls, [" +
+                         std::to_string(d.x0) + ", " + std::to_string(d.x1) + "] x [" +
+                         std::to_string(d.y0) + ", " + std::to_string(d.y1) +
+                         "] m, with X0 < X1, Y0 < Y1");
       view.zoom = o.zoom;
     }
     if (!o.png_dir.empty()) CheckWritableFolder(o.png_dir, "--png");
@@ -97,10 +94,10 @@ int Record(RecordOptions o) {
     }
     std::string error;
     renderer = FrameRenderer::Create(o.width, o.height, &error);
-    if (!renderer) throw BadInput("renderer: " + error);
+    if (!renderer) throw InputError("renderer: " + error);
     if (!o.mp4_path.empty()) {
       mp4 = Mp4Writer::Open(o.mp4_path, o.width, o.height, o.fps, &error);
-      if (!mp4) throw BadInput("--mp4: " + error);
+      if (!mp4) throw InputError("--mp4: " + error);
     }
     if (!o.png_dir.empty()) png = std::make_unique<PngSequenceWriter>(o.png_dir, 1);
   } catch (const std::exception& e) {

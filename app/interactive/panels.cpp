@@ -149,7 +149,7 @@ void Panels::Load(const std::string& path, const std::vector<std::string>& overr
     ResetTo(path, overrides, loaded.params);
     view_.case_name = loaded.name;
     Log("loaded " + path);
-  } catch (const CaseError& e) {
+  } catch (const InputError& e) {
     Log(std::string("error: ") + e.what());
   }
 }
@@ -218,7 +218,7 @@ void Panels::ParameterSlider(const Key& k) {
       plots_.Clear();
       playing_ = false;
       Log(Lowercase(w.label) + " " + Str(v) + " " + ShownUnit(w) + ": reset");
-    } catch (const CaseError& e) {
+    } catch (const InputError& e) {
       Log(std::string("error: ") + e.what());
       v = static_cast<float>(si * w.scale);
     }

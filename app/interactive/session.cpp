@@ -62,7 +62,7 @@ class Session {
   void Run(const std::vector<ScriptLine>& lines) {
     std::string error;
     renderer_ = FrameRenderer::Create(view_.width, view_.height, &error);
-    if (!renderer_) throw ScriptError("renderer: " + error);
+    if (!renderer_) throw InputError("renderer: " + error);
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;
@@ -83,7 +83,7 @@ class Session {
 
  private:
   [[noreturn]] void Fail(const std::string& what) const {
-    throw ScriptError(file_ + ":" + std::to_string(line_) + ": " + what);
+    throw InputError(file_ + ":" + std::to_string(line_) + ": " + what);
   }
 
   const WidgetInfo& Widget(const std::string& label) const {
@@ -220,7 +220,7 @@ class Session {
     Case c;
     try {
       c = LoadCase(path, overrides);
-    } catch (const CaseError& e) {
+    } catch (const InputError& e) {
       Fail(e.what());
     }
     t_end_ = c.params.t_end;
@@ -493,7 +493,7 @@ int RunSession(const SessionOptions& o) {
   const std::string& script = o.script;
   try {
     std::ifstream in(script);
-    if (!in) throw ScriptError(script + ": cannot open the script");
+    if (!in) throw InputError(script + ": cannot open the script");
     const std::vector<ScriptLine> lines = ParseScript(in, script);
     Session session(script, o.width, o.height, o.out, o.overrides);
     const auto start = std::chrono::steady_clock::now();

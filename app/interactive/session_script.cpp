@@ -17,7 +17,7 @@ std::vector<std::string> Split(const std::string& text, const std::string& where
       break;
     } else if (text[i] == '"') {
       const size_t end = text.find('"', i + 1);
-      if (end == std::string::npos) throw ScriptError(where + "unclosed quote");
+      if (end == std::string::npos) throw InputError(where + "unclosed quote");
       words.push_back(text.substr(i + 1, end - i - 1));
       i = end + 1;
     } else {
@@ -117,9 +117,9 @@ std::vector<ScriptLine> ParseScript(std::istream& in, const std::string& file) {
     std::vector<std::string> words = Split(text, where);
     if (words.empty()) continue;
     if (const std::string problem = Check(words); !problem.empty())
-      throw ScriptError(where + problem);
+      throw InputError(where + problem);
     if (!loaded && words[0] != "load")
-      throw ScriptError(where + "no case loaded yet: start the script with load CASE");
+      throw InputError(where + "no case loaded yet: start the script with load CASE");
     loaded = true;
     lines.push_back({n, std::move(words)});
   }

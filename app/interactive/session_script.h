@@ -8,11 +8,9 @@
 #include <string>
 #include <vector>
 
-namespace droplab {
+#include "app/case/input_error.h"
 
-struct ScriptError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+namespace droplab {
 
 struct ScriptLine {
   int number;                      // 1-based line in the file
@@ -22,7 +20,7 @@ struct ScriptLine {
 // `wait frames=N` at most this many frames (about 9 hours of a 30 fps movie).
 inline constexpr long kMaxWaitFrames = 1000000;
 
-// Throws ScriptError "FILE:LINE: what" for the first line that is not a valid command.
+// Throws InputError "FILE:LINE: what" for the first line that is not a valid command.
 // Blank and comment lines are left out of the result.
 std::vector<ScriptLine> ParseScript(std::istream& in, const std::string& file);
 

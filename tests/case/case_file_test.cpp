@@ -62,7 +62,7 @@ TEST_P(BadCaseFile, IsRefusedWithItsKeyAndWritesNothing) {
   std::string message;
   try {
     LoadCase(file.string());
-  } catch (const CaseError& e) {
+  } catch (const InputError& e) {
     message = e.what();
   }
   ASSERT_FALSE(message.empty()) << "accepted";
@@ -147,7 +147,7 @@ TEST(CaseFile, SetOverridesAKeyAndIsNamedInErrors) {
   try {
     LoadCase(test::CasePath("wetting"), {"surface.contact_angle=200"});
     FAIL() << "accepted";
-  } catch (const CaseError& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("--set surface.contact_angle=200"), std::string::npos)
         << e.what();
   }
@@ -159,7 +159,7 @@ TEST(CaseFile, ASpacingThatWouldFillTheMachineIsRefusedBeforeAllocating) {
   try {
     LoadCase(test::CasePath("wetting"), {"particles.dx=1e-8"});
     FAIL() << "accepted";
-  } catch (const CaseError& e) {
+  } catch (const InputError& e) {
     const std::string m = e.what();
     for (const char* piece : {"particles.dx = 1e-08 m", "1.28e+09 fluid", "GB", "limits.memory_gb"})
       EXPECT_NE(m.find(piece), std::string::npos) << "'" << piece << "' not in: " << m;
@@ -220,7 +220,7 @@ TEST(CaseFile, EveryBoundOfTheTableIsEnforced) {
     try {
       // The wetting case has all four walls; only the shear case has an event.
       LoadCase(test::CasePath(k.array() == "events" ? "shear" : "wetting"), {key + "=" + value});
-    } catch (const CaseError& e) {
+    } catch (const InputError& e) {
       message = e.what();
     }
     EXPECT_NE(message.find(k.path), std::string::npos) << message;

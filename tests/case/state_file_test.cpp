@@ -19,7 +19,7 @@ std::string Problem(const std::string& rows) {
   std::istringstream in(kHead + rows);
   try {
     ReadState(in, "s.csv", p);
-  } catch (const CaseError& e) {
+  } catch (const InputError& e) {
     return e.what();
   }
   return "";

@@ -12,7 +12,7 @@ std::string Problem(const std::string& script) {
   std::istringstream in(script);
   try {
     ParseScript(in, "s.session");
-  } catch (const ScriptError& e) {
+  } catch (const InputError& e) {
     return e.what();
   }
   return "";
