@@ -249,9 +249,7 @@ void ReadKeys(const std::string& file, const toml::table& root, Case& c) {
         Fail(file, n, array, "expected one or more [[" + array + "]] tables");
       const toml::array& elements = *n->as_array();
       const int count = static_cast<int>(elements.size());
-      if (array == "phases") c.params.phases.resize(count);
-      if (array == "fill") c.params.fills.resize(count);
-      if (array == "events") c.params.events.resize(count);
+      ResizeArray(c.params, array, count);
       for (int e = 0; e < count; ++e)
         for (size_t k = i; k < end; ++k)
           ReadKey(file, *elements.get(e), keys[k], keys[k].path.substr(array.size() + 3), c, e);

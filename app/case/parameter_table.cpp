@@ -10,12 +10,6 @@
 namespace droplab {
 namespace {
 
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
 // Builders for the entries below: each names the key, its unit, what it accepts, its meaning
 // and a function giving the place of its value in a Case.
 using NumberRef = std::function<double&(Case&, int)>;
@@ -352,10 +346,10 @@ std::string Range::Text(const std::string& noun) const {
   if (!lo && !hi) return "a " + noun;
   if (lo && !hi) {
     if (min == 0 && min_open) return "a positive " + noun;
-    return "a " + noun + (min_open ? " > " : " >= ") + Num(min);
+    return "a " + noun + (min_open ? " > " : " >= ") + ShowNumber(min);
   }
-  if (!lo) return "a " + noun + (max_open ? " < " : " <= ") + Num(max);
-  return "a " + noun + " in " + (min_open ? "(" : "[") + Num(min) + ", " + Num(max) +
+  if (!lo) return "a " + noun + (max_open ? " < " : " <= ") + ShowNumber(max);
+  return "a " + noun + " in " + (min_open ? "(" : "[") + ShowNumber(min) + ", " + ShowNumber(max) +
          (max_open ? ")" : "]");
 }
 
@@ -371,8 +365,27 @@ std::string Key::array() const {
   return at == std::string::npos ? "" : path.substr(0, at);
 }
 
+std::string ShowNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+int ArraySize(const Params& p, const std::string& array) {
+  if (array == "phases") return static_cast<int>(p.phases.size());
+  if (array == "fill") return static_cast<int>(p.fills.size());
+  if (array == "events") return static_cast<int>(p.events.size());
+  return 0;
+}
+
+void ResizeArray(Params& p, const std::string& array, int count) {
+  if (array == "phases") p.phases.resize(count);
+  if (array == "fill") p.fills.resize(count);
+  if (array == "events") p.events.resize(count);
+}
+
 std::string ShowValue(const KeyValue& v) {
-  if (const double* d = std::get_if<double>(&v)) return Num(*d);
+  if (const double* d = std::get_if<double>(&v)) return ShowNumber(*d);
   if (const long* l = std::get_if<long>(&v)) return std::to_string(*l);
   if (const bool* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
   return "\"" + std::get<std::string>(v) + "\"";
@@ -384,9 +397,7 @@ std::string Key::DefaultText() const {
   if (need == Need::kWithTable) return "required in [" + path.substr(0, path.rfind('.')) + "]";
   // What a Case holds before the key is read: Params' own defaults, declared in engine/params.h.
   Case c;
-  c.params.phases.resize(1);
-  c.params.fills.resize(1);
-  c.params.events.resize(1);
+  if (!array().empty()) ResizeArray(c.params, array(), 1);
   return ShowValue(get(c, 0));
 }
 

@@ -83,5 +83,11 @@ const Key* FindKey(const std::string& path);
 std::string CaseKeysMarkdown();
 // A value as a case file writes it: 1.5, true, "normal".
 std::string ShowValue(const KeyValue& v);
+// A number as the table, messages and panels show it: six significant digits.
+std::string ShowNumber(double v);
+// The elements of an array of tables ("phases", "fill", "events"): how many a case has, and
+// giving it that many.
+int ArraySize(const Params& p, const std::string& array);
+void ResizeArray(Params& p, const std::string& array, int count);
 
 }  // namespace droplab

@@ -11,12 +11,6 @@
 namespace droplab {
 namespace {
 
-std::string Str(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
 const char* kCases[] = {"tank", "wetting", "shear"};
 
 std::string Lowercase(std::string s) {
@@ -29,11 +23,7 @@ std::string ShownUnit(const Widget& w) { return w.format.substr(w.format.rfind('
 
 // Whether the case has the element a key of an array of tables is shown for (the first).
 bool HasElement(const Params& p, const Key& k) {
-  const std::string a = k.array();
-  if (a == "phases") return !p.phases.empty();
-  if (a == "fill") return !p.fills.empty();
-  if (a == "events") return !p.events.empty();
-  return true;
+  return k.array().empty() || ArraySize(p, k.array()) > 0;
 }
 
 }  // namespace
@@ -205,11 +195,11 @@ void Panels::ParameterSlider(const Key& k) {
   if (k.live) {
     if (changed) {
       Send({k.path, static_cast<double>(v) * (1 / w.scale)});
-      Log(Lowercase(w.label) + " " + Str(v) + " " + ShownUnit(w));
+      Log(Lowercase(w.label) + " " + ShowNumber(v) + " " + ShownUnit(w));
     }
   } else if (ImGui::IsItemDeactivatedAfterEdit()) {
     std::vector<std::string> overrides = overrides_;
-    overrides.push_back(k.path + "=" + Str(v * (1 / w.scale)));
+    overrides.push_back(k.path + "=" + ShowNumber(v * (1 / w.scale)));
     try {
       const Case loaded = LoadCase(case_path_, overrides);
       engine_.Send({EngineCommand::kReset, 0, std::make_shared<Params>(loaded.params)});
@@ -217,13 +207,13 @@ void Panels::ParameterSlider(const Key& k) {
       params_ = loaded.params;
       plots_.Clear();
       playing_ = false;
-      Log(Lowercase(w.label) + " " + Str(v) + " " + ShownUnit(w) + ": reset");
+      Log(Lowercase(w.label) + " " + ShowNumber(v) + " " + ShownUnit(w) + ": reset");
     } catch (const InputError& e) {
       Log(std::string("error: ") + e.what());
       v = static_cast<float>(si * w.scale);
     }
   }
-  TrackSlider(w.label, Str(v), w.min, w.max);
+  TrackSlider(w.label, ShowNumber(v), w.min, w.max);
 }
 
 void Panels::RunPanel(const EngineStatus& status) {
@@ -248,12 +238,13 @@ void Panels::RunPanel(const EngineStatus& status) {
   Track("Step", "");
   ImGui::SetNextItemWidth(110);
   ImGui::InputFloat("Until (ms)", &until_ms_, 0, 0, "%.4f");
-  Track("Until (ms)", Str(until_ms_));
+  Track("Until (ms)", ShowNumber(until_ms_));
   ImGui::SameLine();
   if (ImGui::Button("Go")) {
-    stop_at_ = std::stod(Str(until_ms_)) * 1e-3;  // the value as shown, not the float's binary tail
+    stop_at_ =
+        std::stod(ShowNumber(until_ms_)) * 1e-3;  // the value as shown, not the float's binary tail
     playing_ = status.time < *stop_at_;
-    Log("run until " + Str(until_ms_) + " ms");
+    Log("run until " + ShowNumber(until_ms_) + " ms");
   }
   Track("Go", "");
   if (stop_at_ && status.time >= *stop_at_ - 1e-12) {
@@ -265,7 +256,7 @@ void Panels::RunPanel(const EngineStatus& status) {
     Log("reached time.end");
   }
   ImGui::Text("t = %.4f ms, step %lld", status.time * 1e3, static_cast<long long>(status.step));
-  Track("Time", Str(status.time));
+  Track("Time", ShowNumber(status.time));
   ImGui::Text("%s", playing_ ? "playing" : "paused");
   Track("State", playing_ ? "playing" : "paused");
   if (show_speed_) {
