@@ -2,8 +2,8 @@
 # AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer over the parts that read what a
 # user types and the short engine tests, built in build-asan/. The subset, and why:
 #   engine_unit_tests, engine_interface_tests  every engine stage on small lattices (seconds)
-#   CaseFile, BadCaseFile, Check, Run          the case loader, --set, the guards, state files
-#                                              and outputs, restart, blow-up (short runs)
+#   CaseFile, BadCaseFile, Check, Run,         the case loader, --set, the guards, state files
+#   RunDriver, Interrupt                       and outputs, restart, blow-up, Ctrl-C (short runs)
 #   Record, RecordBadInput, Session            the recorder, the PNG and MP4 writers, OSMesa
 #                                              and the session-script interpreter
 # Left out, to keep this phase near three minutes: the slider session (0.4 ms of simulation),

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The threaded parts under ThreadSanitizer, built in build-tsan/: the engine thread, scripted
 # sessions (engine and render threads) and droplab record (engine thread, snapshot queue, render
-# thread, the MP4 and PNG writers; its interrupt test runs the instrumented binary; the other
-# Record tests exercise no threads of their own and run under ASan). Every session
+# thread, the MP4 and PNG writers; the interrupt tests of record and session run the
+# instrumented binary and stop it with SIGINT; the other Record tests exercise no threads of
+# their own and run under ASan). Every session
 # test runs but the slider one: its 0.4 ms of simulation takes a quarter of an hour instrumented,
 # and the threads it uses are the ones the others use. The solver's stages are built without
 # instrumentation (engine/CMakeLists.txt, DROPLAB_SOLVER_FLAGS): with OpenMP on one thread they
@@ -24,6 +25,7 @@ status=0
 build-tsan/tests/interactive_tests \
   --gtest_filter='EngineThread.*:Session.*:-Session.SliderReachesTheEngineAndTheDropPullsBack' \
   || status=$?
-build-tsan/tests/cli_tests --gtest_filter='Record.SameRecording*:Record.Interrupt*' || status=$?
+build-tsan/tests/cli_tests --gtest_filter='Record.SameRecording*:Interrupt.Record*:Interrupt.Session*' \
+  || status=$?
 sanitizer_reports || status=1
 exit "$status"

@@ -9,6 +9,11 @@ add_library(droplab_test_support STATIC support/test_cases.cpp support/test_path
   support/capture.cpp support/grid_snapshot.cpp)
 target_link_libraries(droplab_test_support PUBLIC droplab_case droplab_engine GTest::gtest)
 target_include_directories(droplab_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Counting the frames a movie decodes to needs FFmpeg: a helper of its own.
+add_library(droplab_test_movie STATIC support/movie_frames.cpp)
+target_link_libraries(droplab_test_movie PUBLIC PkgConfig::AVCODEC PkgConfig::AVFORMAT
+  PkgConfig::AVUTIL)
+target_include_directories(droplab_test_movie PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # droplab_test(NAME SOURCES... LIBS libraries...)
 function(droplab_test name)
@@ -29,16 +34,16 @@ droplab_test(engine_interface_tests engine/curvature_test.cpp engine/laplace_tes
 droplab_test(engine_case_tests engine/tank_test.cpp engine/wetting_test.cpp engine/shear_test.cpp
   LIBS droplab_case droplab_engine)
 droplab_test(case_tests case/case_file_test.cpp case/state_file_test.cpp case/run_test.cpp
+  case/run_driver_test.cpp
   LIBS droplab_case droplab_engine)
 
 droplab_test(interactive_tests interactive/session_script_test.cpp interactive/panels_test.cpp
-  interactive/engine_thread_test.cpp interactive/session_test.cpp LIBS droplab_interactive)
-target_link_libraries(interactive_tests PRIVATE PkgConfig::STB PkgConfig::AVCODEC PkgConfig::AVFORMAT
-  PkgConfig::AVUTIL)
+  interactive/engine_thread_test.cpp interactive/session_test.cpp
+  LIBS droplab_interactive droplab_test_movie PkgConfig::STB)
 
 droplab_test(cli_tests cli/check_test.cpp cli/record_test.cpp cli/compare_test.cpp cli/help_test.cpp
-  LIBS droplab_cli PkgConfig::AVCODEC PkgConfig::AVFORMAT PkgConfig::AVUTIL PkgConfig::STB)
-# The interrupt test runs the real program in a child process.
+  cli/interrupt_test.cpp LIBS droplab_cli droplab_test_movie PkgConfig::STB)
+# The interrupt tests run the real program in a child process.
 target_compile_definitions(cli_tests PRIVATE DROPLAB_BIN="$<TARGET_FILE:droplab>")
 add_dependencies(cli_tests droplab)
 

@@ -122,28 +122,4 @@ void WriteSummary(const std::string& path, const RunSummary& s) {
   WriteFileAtomically(path, o.str());
 }
 
-const char* RunStatusName(RunStatus s) {
-  switch (s) {
-    case RunStatus::kDone:
-      return "done";
-    case RunStatus::kInterrupted:
-      return "interrupted";
-    case RunStatus::kBlewUp:
-      return "blew_up";
-  }
-  return "";
-}
-
-int ExitCode(RunStatus s) {
-  switch (s) {
-    case RunStatus::kDone:
-      return 0;
-    case RunStatus::kInterrupted:
-      return 130;
-    case RunStatus::kBlewUp:
-      return 3;
-  }
-  return 1;
-}
-
 }  // namespace droplab

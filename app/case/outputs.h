@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/case/run_driver.h"
 #include "engine/diagnostics.h"
 
 namespace droplab {
@@ -38,12 +39,6 @@ struct Series {
   };
   Window MeanFrom(double from) const;
 };
-
-// How a run ended; summary.json writes it as "done", "interrupted" or "blew_up".
-enum class RunStatus { kDone, kInterrupted, kBlewUp };
-const char* RunStatusName(RunStatus s);
-// The exit code of a command that ran the case: 0, 130 (as for SIGINT), 3.
-int ExitCode(RunStatus s);
 
 struct RunSummary {
   std::string case_name, case_path, message;

@@ -1,6 +1,7 @@
 #include "app/interactive/engine_thread.h"
 
 #include <chrono>
+#include <limits>
 #include <stdexcept>
 
 #include "app/case/parameter_table.h"
@@ -12,6 +13,7 @@ using Clock = std::chrono::steady_clock;
 
 EngineThread::EngineThread(Params params, bool start_paused, bool publish_while_running)
     : solver_(std::make_unique<Solver>(params)),
+      driver_(*solver_, 0),
       params_copy_(params),
       paused_(start_paused),
       publish_while_running_(publish_while_running) {
@@ -67,6 +69,7 @@ void EngineThread::WaitIdle() {
 void EngineThread::Apply(const EngineCommand& c) {
   switch (c.kind) {
     case EngineCommand::kPause:
+      if (!paused_) republish_ = true;  // what the engine shows must be where it stopped
       paused_ = true;
       break;
     case EngineCommand::kResume:
@@ -81,6 +84,7 @@ void EngineThread::Apply(const EngineCommand& c) {
       break;
     case EngineCommand::kReset:
       solver_ = std::make_unique<Solver>(*c.params);
+      driver_ = RunDriver(*solver_, 0);
       republish_ = true;
       status_.error.clear();
       run_until_.reset();
@@ -136,7 +140,9 @@ void EngineThread::Loop() {
       publish = republish_;
       if (!publish) {
         if (pending_steps_ > 0) {
+          // Not idle until the step is taken and published: WaitIdle must not return between.
           --pending_steps_;
+          republish_ = true;
           step_once = true;
         } else if (paused_) {
           idle_.notify_all();
@@ -151,13 +157,15 @@ void EngineThread::Loop() {
       republish_ = false;
       continue;
     }
-    const double t_end = solver_->params().t_end;
-    const double stop = step_once ? solver_->state().time + t_end
-                                  : (run_until_ ? std::min(*run_until_, t_end) : t_end);
-    if (auto err = solver_->Step(stop)) {
+    driver_.Step(step_once || !run_until_ ? std::numeric_limits<double>::infinity() : *run_until_);
+    if (driver_.status() == RunStatus::kBlewUp) {
+      // The driver steps a blown-up state no further; what was asked of it is over.
       std::lock_guard lock(mutex_);
-      status_.error = *err;
+      status_.error = driver_.message();
       paused_ = true;
+      run_until_.reset();
+      pending_steps_ = 0;
+      republish_ = true;
     }
     ++window_steps;
     const double elapsed = std::chrono::duration<double>(Clock::now() - window_start).count();
@@ -167,12 +175,7 @@ void EngineThread::Loop() {
       window_start = Clock::now();
       window_steps = 0;
     }
-    if (step_once) {
-      std::lock_guard lock(mutex_);
-      republish_ = true;
-    } else if (publish_while_running_) {
-      Publish(false);
-    }
+    if (!step_once && publish_while_running_) Publish(false);
   }
 }
 

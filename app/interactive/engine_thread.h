@@ -12,6 +12,7 @@
 #include <string>
 #include <thread>
 
+#include "app/case/run_driver.h"
 #include "engine/diagnostics.h"
 #include "engine/snapshot.h"
 #include "engine/solver.h"
@@ -64,6 +65,7 @@ class EngineThread {
   void Publish(bool force);
 
   std::unique_ptr<Solver> solver_;  // touched only by the engine thread after start
+  RunDriver driver_;                // steps solver_, landing on time.end and run-until times
   mutable std::mutex mutex_;
   std::condition_variable wake_, idle_;
   std::deque<EngineCommand> commands_;

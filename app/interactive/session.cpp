@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "app/case/case_file.h"
+#include "app/case/run_driver.h"
 #include "app/interactive/engine_thread.h"
 #include "app/interactive/panels.h"
 #include "app/interactive/session_script.h"
@@ -28,6 +29,10 @@ namespace droplab {
 namespace {
 
 constexpr int kEnterKey = 13;
+
+struct SessionInterrupted {
+  int line;
+};
 
 struct Input {  // one frame of synthetic input
   ImVec2 pos{-1, -1};
@@ -421,6 +426,8 @@ class Session {
   }
 
   void Frame(const Input& in) {
+    // Ctrl-C ends the session between frames; the destructor closes a movie being recorded.
+    if (InterruptGuard::Interrupted()) throw SessionInterrupted{line_};
     ImGuiIO& io = ImGui::GetIO();
     io.MousePos = in.pos;
     io.MouseDown[0] = in.down;
@@ -491,6 +498,7 @@ class Session {
 
 int RunSession(const SessionOptions& o) {
   const std::string& script = o.script;
+  InterruptGuard guard;
   try {
     std::ifstream in(script);
     if (!in) throw InputError(script + ": cannot open the script");
@@ -500,11 +508,14 @@ int RunSession(const SessionOptions& o) {
     session.Run(lines);
     session.PrintSummary(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  } catch (const SessionInterrupted& e) {
+    std::fprintf(stderr, "droplab: %s:%d: stopped by Ctrl-C\n", script.c_str(), e.line);
+    return ExitCode(RunStatus::kInterrupted);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "droplab: %s\n", e.what());
-    return 1;
+    return kExitError;
   }
-  return 0;
+  return ExitCode(RunStatus::kDone);
 }
 
 }  // namespace droplab

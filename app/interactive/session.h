@@ -18,8 +18,8 @@ struct SessionOptions {
 };
 
 // 0 when the script ran to its end or `quit`; 1 on a bad script, a widget not on screen or a
-// failed expectation (the message names the script's file and line; a movie being recorded is
-// closed and playable).
+// failed expectation (the message names the script's file and line); 130 when stopped by Ctrl-C.
+// A movie being recorded is closed and playable in every case.
 int RunSession(const SessionOptions& options);
 
 }  // namespace droplab

@@ -1,23 +1,13 @@
-// droplab record: bad input refused before the simulation, the same recording twice gives the
-// same bytes, and SIGINT leaves a playable movie.
-#include <fcntl.h>
+// droplab record: bad input refused before the simulation, and the same recording twice gives
+// the same bytes (Ctrl-C: interrupt_test.cpp).
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <thread>
-
-extern "C" {
-#include <libavcodec/avcodec.h>
-#include <libavformat/avformat.h>
-}
 
 #include "app/cli/command_line.h"
 #include "support/capture.h"
+#include "support/movie_frames.h"
 #include "support/test_paths.h"
 
 namespace droplab {
@@ -35,32 +25,6 @@ int Record(std::vector<std::string> args) {
 std::string Slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), {});
-}
-
-int CountFrames(const std::string& path) {
-  AVFormatContext* fmt = nullptr;
-  if (avformat_open_input(&fmt, path.c_str(), nullptr, nullptr) < 0) return -1;
-  avformat_find_stream_info(fmt, nullptr);
-  const int s = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
-  const AVCodec* dec = avcodec_find_decoder(fmt->streams[s]->codecpar->codec_id);
-  AVCodecContext* ctx = avcodec_alloc_context3(dec);
-  avcodec_parameters_to_context(ctx, fmt->streams[s]->codecpar);
-  avcodec_open2(ctx, dec, nullptr);
-  AVPacket* pkt = av_packet_alloc();
-  AVFrame* frame = av_frame_alloc();
-  int n = 0;
-  while (av_read_frame(fmt, pkt) >= 0) {
-    if (pkt->stream_index == s && avcodec_send_packet(ctx, pkt) >= 0)
-      while (avcodec_receive_frame(ctx, frame) == 0) ++n;
-    av_packet_unref(pkt);
-  }
-  avcodec_send_packet(ctx, nullptr);
-  while (avcodec_receive_frame(ctx, frame) == 0) ++n;
-  av_frame_free(&frame);
-  av_packet_free(&pkt);
-  avcodec_free_context(&ctx);
-  avformat_close_input(&fmt);
-  return n;
 }
 
 struct Bad {
@@ -120,7 +84,7 @@ TEST(Record, SameRecordingTwiceGivesTheSameBytes) {
   }
   EXPECT_FALSE(fs::exists(a / "png/frame_000005.png"));
   EXPECT_EQ(Slurp(a / "m.mp4"), Slurp(b / "m.mp4"));
-  EXPECT_EQ(CountFrames((a / "m.mp4").string()), 5);
+  EXPECT_EQ(test::DecodedFrames((a / "m.mp4").string()), 5);
 }
 
 // Frame k is at k * frame_dt: 10 * 1e-6 is 9.999999999999999e-06 in binary, which once made an
@@ -135,50 +99,6 @@ TEST(Record, FramesAtIntervalsThatAreNotBinaryFractions) {
   for (const auto& e : fs::directory_iterator(d)) n += e.path().extension() == ".png";
   EXPECT_EQ(n, 11);
   EXPECT_NE(Slurp(d / "frame_000009.png"), Slurp(d / "frame_000010.png"));
-}
-
-TEST(Record, InterruptLeavesAPlayableMovie) {
-  const char* bin = DROPLAB_BIN;
-  const fs::path movie = fs::temp_directory_path() / "droplab_rec_sigint.mp4";
-  const fs::path frames = fs::temp_directory_path() / "droplab_rec_sigint_png";
-  fs::remove(movie);
-  fs::remove_all(frames);
-  const std::string cases = test::CasePath("wetting");
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int null = open("/dev/null", O_WRONLY);
-    dup2(null, 1);
-    dup2(null, 2);
-    execl(bin, bin, "record", cases.c_str(), "--set", "time.end=1e-3", "--frame-dt", "1e-6",
-          "--size", "320x180", "--mp4", movie.c_str(), "--png", frames.c_str(),
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  // Wait until the fifth frame is on disk (each PNG is renamed into place once written, after
-  // the same frame went to the MP4), then interrupt it as Ctrl-C would. The bound is generous:
-  // a record that makes no frames fails here instead of hanging.
-  const fs::path fifth = frames / "frame_000004.png";
-  const auto give_up = std::chrono::steady_clock::now() + std::chrono::minutes(5);
-  int status = 0;
-  bool exited = false;
-  while (!fs::exists(fifth) && std::chrono::steady_clock::now() < give_up) {
-    if (waitpid(pid, &status, WNOHANG) == pid) {
-      exited = true;
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  ASSERT_FALSE(exited) << "droplab record ended before its fifth frame";
-  if (!fs::exists(fifth)) {
-    kill(pid, SIGKILL);
-    waitpid(pid, &status, 0);
-    FAIL() << "no fifth frame in 5 minutes";
-  }
-  kill(pid, SIGINT);
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130);
-  EXPECT_GE(CountFrames(movie.string()), 5);
 }
 
 }  // namespace

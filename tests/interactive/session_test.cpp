@@ -1,22 +1,18 @@
 // Scripted sessions drive the panels through ImGui input: a slider reaches the engine, Pause and
 // Step do what they say, screenshots show the panels (or not), the same script gives the same
 // frames, and a bad script fails with its line and still leaves a playable movie.
+#include "app/interactive/session.h"
+
 #include <gtest/gtest.h>
+#include <imgui.h>
 #include <stb_image.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 
-extern "C" {
-#include <libavcodec/avcodec.h>
-#include <libavformat/avformat.h>
-}
-
-#include <imgui.h>
-
-#include "app/interactive/session.h"
 #include "support/capture.h"
+#include "support/movie_frames.h"
 #include "support/test_paths.h"
 
 namespace droplab {
@@ -180,15 +176,6 @@ expect "State" == paused
   EXPECT_GT(reference, 4 * 100);  // four dashed lines of about 190 pixels each
 }
 
-int CountFrames(const std::string& path) {
-  AVFormatContext* fmt = nullptr;
-  if (avformat_open_input(&fmt, path.c_str(), nullptr, nullptr) < 0) return -1;
-  avformat_find_stream_info(fmt, nullptr);
-  const int n = fmt->streams[0]->nb_frames;
-  avformat_close_input(&fmt);
-  return n;
-}
-
 TEST(Session, BadScriptsFailWithTheirLineAndLeaveAPlayableMovie) {
   const fs::path out = fs::temp_directory_path() / "droplab_session_bad";
   // A line that is no command is refused before the script starts: nothing is run or written.
@@ -209,7 +196,7 @@ TEST(Session, BadScriptsFailWithTheirLineAndLeaveAPlayableMovie) {
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("widget.session:4: no widget \"Launch\" on screen"), std::string::npos)
       << r.err;
-  EXPECT_GE(CountFrames((out / "m.mp4").string()), 3);
+  EXPECT_GE(test::DecodedFrames((out / "m.mp4").string()), 3);
 
   r = RunScript("outside", "load CASE\nclick \"Record\"\n", out, "640x360");  // too small for it
   EXPECT_EQ(r.code, 1);
