@@ -15,7 +15,7 @@ std::unique_ptr<Font> Font::Load(const std::string& path, float pixel_height, st
   const std::vector<unsigned char> ttf((std::istreambuf_iterator<char>(in)),
                                        std::istreambuf_iterator<char>());
   if (ttf.empty()) {
-    if (error) *error = path + ": cannot read the font (Debian package fonts-dejavu-core)";
+    if (error) *error = path + ": cannot read the font (assets/fonts/ of the source tree DropLab was built from)";
     return nullptr;
   }
   std::unique_ptr<Font> f(new Font());

@@ -1,6 +1,7 @@
 #pragma once
-// Text for captions and colour-bar labels: DejaVu Sans (Debian's fonts-dejavu-core) baked once
-// into an alpha atlas with stb_truetype; glyph quads are laid out in pixels.
+// Text for captions and colour-bar labels: DejaVu Sans (assets/fonts/) baked once into an alpha
+// atlas with stb_truetype; glyph quads are laid out in pixels. The font is a file of the
+// repository, not the system's, so frames do not change with the machine's font package.
 #include <array>
 #include <memory>
 #include <string>
@@ -16,9 +17,10 @@ struct GlyphQuad {
 class Font {
  public:
   static constexpr int kAtlasSize = 512;
-  static constexpr const char* kDefaultPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+  static constexpr const char* kDefaultPath = DROPLAB_ASSETS_DIR "/fonts/DejaVuSans.ttf";
   // nullptr and a reason in `error` when the font file cannot be read.
-  static std::unique_ptr<Font> Load(const std::string& path, float pixel_height, std::string* error);
+  static std::unique_ptr<Font> Load(const std::string& path, float pixel_height,
+                                    std::string* error);
 
   // Quads of `text` with its baseline starting at (x, y) pixels; returns the end x.
   float Layout(const std::string& text, float x, float y, std::vector<GlyphQuad>& out) const;

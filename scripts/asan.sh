@@ -3,17 +3,23 @@
 # user types and the short engine tests, built in build-asan/. The subset, and why:
 #   engine_unit_tests, engine_interface_tests  every engine stage on small lattices (seconds)
 #   CaseFile, BadCaseFile, Check, Run,         the case loader, --set, the guards, state files
-#   RunDriver, Interrupt                       and outputs, restart, blow-up, Ctrl-C (short runs)
+#   RunDriver, Interrupt                       and outputs, blow-up, Ctrl-C (short runs)
 #   Record, RecordBadInput, Session            the recorder, the PNG and MP4 writers, OSMesa
 #                                              and the session-script interpreter
-# Left out, to keep this phase near three minutes: the slider session (0.4 ms of simulation),
-# the screenshot session (a minute; it repeats a session the others make) and the 1- and
-# 2-thread run comparison (a minute; the same code as the other Run tests).
 #   Compare                                    the PNG reader behind droplab compare
 #   render_tests (Renderer, Mp4, Png)          frames, the writers
-# The paper's cases (engine_case_tests, golden_tests) run tens of seconds each in Release and
-# exercise no code the subset does not; they run in the plain ctest pass. Reports go to
-# build-asan/reports/ (scripts/sanitizer-env.sh) and fail the script.
+# Left out, to keep this phase near six minutes, are tests that run for longer code that the
+# shorter ones here run already (instrumented, each takes 25 to 45 s):
+#   the slider and screenshot sessions         the session code of the other Session tests
+#   Run.OneAndTwoThreads..., Run.Restart...    RunCase as in the other Run tests; the state-file
+#                                              reader behind --restart is fuzzed under ASan
+#   Laplace, StillFluid.LayeredFluid...        the solver's stages, as the short interface tests
+#   Record.SameRecording...                    the recorder, as Record.FramesAtIntervals...
+#   Interrupt.Session...                       a session, and the Ctrl-C check of the others
+#   EngineThread.*                             threading tests, for TSan; sessions here use it
+# and the paper's cases (engine_case_tests, golden_tests), tens of seconds each in Release. All
+# of them run in the plain ctest pass. Reports go to build-asan/reports/
+# (scripts/sanitizer-env.sh) and fail the script.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
@@ -27,11 +33,16 @@ cmake --build build-asan -j"$(nproc)" --target engine_unit_tests engine_interfac
 source scripts/sanitizer-env.sh "$PWD/build-asan/reports"
 status=0
 build-asan/tests/engine_unit_tests || status=$?
-build-asan/tests/engine_interface_tests || status=$?
-build-asan/tests/case_tests --gtest_filter='-Run.OneAndTwoThreadsWriteTheSameBytes' || status=$?
-build-asan/tests/cli_tests || status=$?
+build-asan/tests/engine_interface_tests \
+  --gtest_filter='-Laplace.FreeDropPressureJump:StillFluid.LayeredFluidInAWalledBoxStaysStill' \
+  || status=$?
+build-asan/tests/case_tests \
+  --gtest_filter='-Run.OneAndTwoThreadsWriteTheSameBytes:Run.RestartContinuesBitForBit' || status=$?
+build-asan/tests/cli_tests \
+  --gtest_filter='-Record.SameRecordingTwiceGivesTheSameBytes:Interrupt.SessionLeavesAPlayableMovie' \
+  || status=$?
 build-asan/tests/interactive_tests \
-  --gtest_filter='-Session.SliderReachesTheEngineAndTheDropPullsBack:Session.ScreenshotsShowThePanelsOnlyWhenAskedAndRepeatExactly' \
+  --gtest_filter='-EngineThread.*:Session.SliderReachesTheEngineAndTheDropPullsBack:Session.ScreenshotsShowThePanelsOnlyWhenAskedAndRepeatExactly' \
   || status=$?
 build-asan/tests/render_tests || status=$?
 sanitizer_reports || status=1

@@ -3,7 +3,7 @@
 # (default 30) from its seed corpus in fuzz/corpus/<target>/. New inputs go to
 # build-fuzz/corpus/<target>/, never into the repository; a crash, leak, timeout or memory
 # blow-up stops the script with the input that caused it (build-fuzz/crash-*, libFuzzer's
-# names). Prints how many inputs each target ran. Usage: scripts/fuzz.sh [SECONDS] [TARGET...]
+# names). Runs as many targets at a time as there are cores. Prints how many inputs each ran. Usage: scripts/fuzz.sh [SECONDS] [TARGET...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-30}"
@@ -16,18 +16,39 @@ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_REL
   -DDROPLAB_FUZZ=ON -DDROPLAB_TESTS=OFF -DDROPLAB_BENCH=OFF >/dev/null
 cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]/#/fuzz_}"
 export ASAN_OPTIONS="detect_leaks=1" UBSAN_OPTIONS="print_stacktrace=1"
-for t in "${targets[@]}"; do
+# One target per core at a time: each has a core of its own for its SECONDS.
+run_target() {
+  local t=$1 log="build-fuzz/fuzz_$1.log"
   mkdir -p "build-fuzz/corpus/$t"
-  log="build-fuzz/fuzz_$t.log"
   # -timeout: an input of at most 4 KB that takes 10 s is a hang (they take microseconds to
   # milliseconds; the margin is for a machine busy with other work); -rss_limit_mb: one taking
   # 2 GB is a blow-up. 4 KB inputs cover every structure these files have.
-  if ! (cd build-fuzz && "./fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-      -max_len=4096 -print_final_stats=1 "corpus/$t" "../fuzz/corpus/$t") >"$log" 2>&1; then
-    tail -n 60 "$log" >&2
-    echo "fuzz.sh: $t failed; its log is $log" >&2
-    exit 1
-  fi
+  (cd build-fuzz && "./fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+    -max_len=4096 -print_final_stats=1 "corpus/$t" "../fuzz/corpus/$t") >"$log" 2>&1
+}
+report() {
+  local t=$1 log="build-fuzz/fuzz_$1.log" runs
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
   echo "fuzz: $t ran $runs inputs in $seconds s without a crash" >&2
+}
+failed=0
+cores=$(nproc)
+for ((first = 0; first < ${#targets[@]}; first += cores)); do
+  batch=("${targets[@]:first:cores}")
+  pids=()
+  for t in "${batch[@]}"; do
+    run_target "$t" &
+    pids+=($!)
+  done
+  for k in "${!batch[@]}"; do
+    t=${batch[$k]}
+    if wait "${pids[$k]}"; then
+      report "$t"
+    else
+      tail -n 60 "build-fuzz/fuzz_$t.log" >&2
+      echo "fuzz.sh: $t failed; its log is build-fuzz/fuzz_$t.log" >&2
+      failed=1
+    fi
+  done
+  [ "$failed" -eq 0 ] || exit 1
 done

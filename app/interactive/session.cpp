@@ -75,8 +75,8 @@ class Session {
     io.DisplaySize = ImVec2(static_cast<float>(view_.width), static_cast<float>(view_.height));
     io.KeyMap[ImGuiKey_Enter] = kEnterKey;
     ImGui::StyleColorsDark();
-    if (std::filesystem::exists(Font::kDefaultPath))
-      io.Fonts->AddFontFromFileTTF(Font::kDefaultPath, 15.0f);
+    // The renderer above has read this font already, so it is there.
+    io.Fonts->AddFontFromFileTTF(Font::kDefaultPath, 15.0f);
     unsigned char* pixels = nullptr;
     int w = 0, h = 0;
     io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);  // built before the first frame
