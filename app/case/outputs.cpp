@@ -118,7 +118,15 @@ void WriteSummary(const std::string& path, const RunSummary& s) {
     << "}"
     << ",\n  \"equilibrium\": " << JsonObject(s.equilibrium.mean, "  ")
     << ",\n  \"equilibrium_undefined_rows\": " << JsonObject(s.equilibrium.undefined, "  ")
-    << ",\n  \"reference\": " << JsonObject(s.reference, "  ") << "\n}\n";
+    << ",\n  \"reference\": " << JsonObject(s.reference, "  ");
+  if (!s.profile.empty()) {
+    o << ",\n  \"profile_seconds\": {";
+    for (size_t k = 0; k < s.profile.size(); ++k)
+      o << (k ? "," : "") << "\n    " << JsonString(s.profile[k].first) << ": "
+        << Json(s.profile[k].second);
+    o << "\n  }";
+  }
+  o << "\n}\n";
   WriteFileAtomically(path, o.str());
 }
 

@@ -51,6 +51,9 @@ struct RunSummary {
   double equilibrium_from = 0, equilibrium_to = 0;
   Diagnostics final_values, reference;
   Series::Window equilibrium;
+  // Wall seconds by solver stage (Profile), then "outside the solver" (outputs, progress);
+  // empty unless the run was profiled.
+  std::vector<std::pair<std::string, double>> profile;
 };
 
 // Writes path atomically (temporary file, then rename). Throws std::runtime_error on failure.

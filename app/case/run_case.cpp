@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -87,6 +88,28 @@ void FinishSummary(const RunDriver& driver, const Series& series, double t_start
   summary.equilibrium = series.MeanFrom(summary.equilibrium_from);
 }
 
+// The stages' seconds over this run (the solver's Profile counts from its construction).
+std::vector<std::pair<std::string, double>> StageSeconds(const Profile& before,
+                                                         const Profile& after, double wall_time) {
+  std::vector<std::pair<std::string, double>> out;
+  double solver = 0;
+  for (int k = 0; k < kStageCount; ++k) {
+    const double t = after.seconds[k] - before.seconds[k];
+    out.emplace_back(kStageNames[k], t);
+    solver += t;
+  }
+  out.emplace_back("outside the solver", std::max(0.0, wall_time - solver));
+  return out;
+}
+
+void PrintProfile(const RunSummary& summary) {
+  std::fprintf(stderr, "%-20s %10s %7s %12s\n", "stage", "seconds", "share", "us per step");
+  for (const auto& [stage, t] : summary.profile)
+    std::fprintf(stderr, "%-20s %10.3f %6.1f%% %12.1f\n", stage.c_str(), t,
+                 summary.wall_time > 0 ? 100 * t / summary.wall_time : 0.0,
+                 summary.steps > 0 ? 1e6 * t / summary.steps : 0.0);
+}
+
 void WarnUndefined(const RunSummary& summary) {
   const Series::Window& window = summary.equilibrium;
   for (size_t k = 0; k < window.undefined.names.size(); ++k)
@@ -126,6 +149,7 @@ int RunCase(const RunOptions& opt, RunSummary* summary_out, Series* series_out) 
   const double t_start = s.time;
   const long long step_start = s.step;
   const auto t0 = std::chrono::steady_clock::now();
+  const Profile profile_before = solver.profile();
   RunDriver driver(*run.solver, p.output_interval);
   {
     InterruptGuard guard;
@@ -135,6 +159,8 @@ int RunCase(const RunOptions& opt, RunSummary* summary_out, Series* series_out) 
   FinishSummary(driver, series, t_start, step_start,
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
                 summary);
+  if (opt.profile)
+    summary.profile = StageSeconds(profile_before, solver.profile(), summary.wall_time);
   WarnUndefined(summary);
   const RunStatus status = driver.status();
   try {
@@ -152,6 +178,7 @@ int RunCase(const RunOptions& opt, RunSummary* summary_out, Series* series_out) 
                  summary.message.c_str());
     return ExitCode(status);
   }
+  if (opt.profile) PrintProfile(summary);
   if (!opt.progress) return ExitCode(status);
   std::fprintf(stderr, "%s: %lld steps in %.1f s (%.3g particle-steps/s on %d threads)%s\n",
                run.c.name.c_str(), summary.steps, summary.wall_time,

@@ -15,6 +15,7 @@ struct RunOptions {
   int threads = 0;      // 0: OpenMP's default
   std::string restart;
   bool progress = true;  // progress, the closing line and the paths written; off: silent
+  bool profile = false;  // the seconds of each solver stage, to summary.json and stderr
 };
 
 // Exit codes: 0 done, 1 bad input (nothing written), 3 the run blew up, 130 interrupted.

@@ -126,6 +126,8 @@ void DeclareRun(CLI::App& app, Commands& c) {
   s.add_flag(
       "--quiet", [&c](std::int64_t) { c.run.progress = false; },
       "no progress, closing line or list of files written");
+  s.add_flag("--profile", c.run.profile,
+             "the wall seconds of each solver stage, to stderr and summary.json");
 }
 
 void DeclareRecord(CLI::App& app, Commands& c) {

@@ -10,6 +10,7 @@
 
 #include "app/case/outputs.h"
 #include "app/case/run_case.h"
+#include "engine/solver.h"
 #include "support/capture.h"
 #include "support/test_paths.h"
 
@@ -98,6 +99,38 @@ TEST(Run, BlowUpStopsWithTimeAndStepAndLeavesValidFiles) {
   ASSERT_FALSE(series.empty());
   EXPECT_EQ(series.back(), '\n');  // every row complete
   EXPECT_FALSE(fs::exists(out / "state.csv"));
+}
+
+TEST(Run, ProfileGivesEveryStageItsSecondsAndTheyAddUpToTheWallTime) {
+  const fs::path out = Fresh("profile");
+  RunOptions opt;
+  opt.case_path = test::CasePath("wetting");
+  opt.overrides = {"time.end=4e-6", "time.output_interval=2e-6"};
+  opt.out_dir = out.string();
+  opt.progress = false;
+  opt.profile = true;
+  RunSummary summary;
+  const test::Captured r = test::Capture([&] { return RunCase(opt, &summary); });
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_EQ(summary.profile.size(), static_cast<size_t>(kStageCount) + 1);
+  double total = 0;
+  for (int k = 0; k < kStageCount; ++k) {
+    EXPECT_EQ(summary.profile[k].first, kStageNames[k]);
+    EXPECT_GE(summary.profile[k].second, 0);
+    EXPECT_NE(r.err.find(kStageNames[k]), std::string::npos) << r.err;
+    total += summary.profile[k].second;
+  }
+  EXPECT_GT(summary.profile[kStageNeighbours].second, 0);
+  // Every stage is timed inside the run's wall time, and the rest is outside the solver.
+  EXPECT_LE(total, summary.wall_time);
+  EXPECT_NEAR(summary.profile.back().second, summary.wall_time - total, 1e-12);
+  const std::string json = Slurp(out / "summary.json");
+  EXPECT_NE(json.find("\"profile_seconds\": {"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"outside the solver\": "), std::string::npos) << json;
+  // Without --profile there is none.
+  opt.profile = false;
+  ASSERT_EQ(RunCase(opt), 0);
+  EXPECT_EQ(Slurp(out / "summary.json").find("profile_seconds"), std::string::npos);
 }
 
 TEST(Run, EquilibriumLeavesOutAndCountsUndefinedRows) {
