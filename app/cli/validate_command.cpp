@@ -30,6 +30,12 @@ int Validate(const ValidateOptions& o) {
     std::fprintf(stderr, "validate: %s ...\n", run->name.c_str());
     RunSummary s;
     const int code = RunValidation(*run, cases, out + "/" + run->name, threads, s);
+    if (code == ExitCode(RunStatus::kInterrupted)) {
+      // Ctrl-C stops the whole validation, not only the run in hand.
+      accuracy += "| " + run->name + " | (" + s.message + ") | | | |\n";
+      worst = code;
+      break;
+    }
     if (code != 0) {
       worst = code;
       accuracy += "| " + run->name + " | (run failed: " + s.message + ") | | | |\n";
