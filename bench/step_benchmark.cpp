@@ -1,6 +1,7 @@
-// Particle-steps per second of the wetting case with all physics on, at 1x, 4x and 16x the
-// paper's particle count (dx, dx/2, dx/4), on 1 thread and on all threads.
-//   build/bench/droplab_bench            (scripts/speed-table.sh turns it into README's table)
+// Particle-steps per second of the wetting case with all physics on, at 1x, 4x, 16x and 64x the
+// paper's particle count (dx, dx/2, dx/4, dx/8), on 1 thread and on all threads: the cost of a
+// step should grow linearly with the particles.
+//   build/bench/droplab_bench            (scripts/update-tables.sh makes README's table of it)
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -40,7 +41,7 @@ void WettingStep(benchmark::State& bench) {
 }
 
 BENCHMARK(WettingStep)
-    ->ArgsProduct({{1, 2, 4}, {1, 0}})
+    ->ArgsProduct({{1, 2, 4, 8}, {1, 0}})
     ->ArgNames({"refine", "threads"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
