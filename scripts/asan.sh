@@ -15,7 +15,8 @@
 #                                              reader behind --restart is fuzzed under ASan
 #   Laplace, StillFluid.LayeredFluid...        the solver's stages, as the short interface tests
 #   Record.SameRecording...                    the recorder, as Record.FramesAtIntervals...
-#   Interrupt.Session...                       a session, and the Ctrl-C check of the others
+#   Interrupt.Session..., Interrupt.Validate... a session, and a run of the tank, with the
+#                                              Ctrl-C check of the other Interrupt tests
 #   EngineThread.*                             threading tests, for TSan; sessions here use it
 # and the paper's cases (engine_case_tests, golden_tests), tens of seconds each in Release. All
 # of them run in the plain ctest pass. Reports go to build-asan/reports/
@@ -39,7 +40,7 @@ build-asan/tests/engine_interface_tests \
 build-asan/tests/case_tests \
   --gtest_filter='-Run.OneAndTwoThreadsWriteTheSameBytes:Run.RestartContinuesBitForBit' || status=$?
 build-asan/tests/cli_tests \
-  --gtest_filter='-Record.SameRecordingTwiceGivesTheSameBytes:Interrupt.SessionLeavesAPlayableMovie' \
+  --gtest_filter='-Record.SameRecordingTwiceGivesTheSameBytes:Interrupt.SessionLeavesAPlayableMovie:Interrupt.ValidateStopsAtTheRunInHand' \
   || status=$?
 build-asan/tests/interactive_tests \
   --gtest_filter='-EngineThread.*:Session.SliderReachesTheEngineAndTheDropPullsBack:Session.ScreenshotsShowThePanelsOnlyWhenAskedAndRepeatExactly' \

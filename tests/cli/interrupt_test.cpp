@@ -1,4 +1,4 @@
-// Ctrl-C (SIGINT) on the real program, in a child process: run, record and session each stop
+// Ctrl-C (SIGINT) on the real program, in a child process: run, record, session and validate stop
 // after the step or frame in hand, exit 130 and leave their files complete (summary and state
 // written, movies playable). Each test waits for a file the child writes, never for a time.
 #include <fcntl.h>
@@ -111,6 +111,20 @@ TEST(Interrupt, SessionLeavesAPlayableMovie) {
                                  [&] { return fs::exists(out / "ready.png"); });
   EXPECT_EQ(code, 130);
   EXPECT_GE(test::DecodedFrames((out / "m.mp4").string()), 5);
+}
+
+TEST(Interrupt, ValidateStopsAtTheRunInHand) {
+  const fs::path out = Fresh("validate");
+  const fs::path series = out / "tank_30" / "series.csv";
+  const int code = InterruptWhen(
+      {"validate", "--cases", test::CasesDir(), "--out", out.string(), "tank_30", "tank_60"}, [&] {
+        const std::string s = Slurp(series);
+        return std::count(s.begin(), s.end(), '\n') >= 3;
+      });
+  EXPECT_EQ(code, 130);
+  EXPECT_NE(Slurp(out / "tank_30" / "summary.json").find("\"status\": \"interrupted\""),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(out / "tank_60"));  // the next run never started
 }
 
 }  // namespace
