@@ -1,10 +1,9 @@
 #include "colour_fit.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <vector>
-
-#include <Eigen/Dense>
 
 namespace droplab {
 namespace {
@@ -14,7 +13,12 @@ constexpr double kMinFitDet = 1e-4;
 }  // namespace
 
 std::optional<ColourFit> FitColour(const State& s, const CellGrid& grid,
-                                   const CubicSpline2D& kernel, double h, const Vec2& p) {
+                                   const CubicSpline2D& kernel, double h, const Vec2& p,
+                                   const std::vector<std::uint8_t>* nonzero_cells) {
+  if (nonzero_cells && !grid.AnyMarkedNear(*nonzero_cells, p)) {
+    if (!grid.AnyNear(s.pos, p, [&](int j) { return !s.is_wall(j); })) return std::nullopt;
+    return ColourFit{};
+  }
   // Summed in particle order, not in the grid's cell order: the grid is binned again only now
   // and then, and a restarted run bins it afresh, so the cell order would make the last bits of
   // the sums, and through the wall colour the whole run, depend on when it was last binned.
@@ -28,6 +32,9 @@ std::optional<ColourFit> FitColour(const State& s, const CellGrid& grid,
   grid.ForEachNear(s.pos, p, [&](int j, const Vec2& p_minus_x, double r2) {
     if (!s.is_wall(j)) near.push_back({j, p_minus_x, r2});
   });
+  if (near.empty()) return std::nullopt;
+  if (std::all_of(near.begin(), near.end(), [&](const Near& n) { return s.cbar[n.j] == 0; }))
+    return ColourFit{};
   std::sort(near.begin(), near.end(), [](const Near& a, const Near& b) { return a.j < b.j; });
   // Unknowns (value, h gradient), so that the moment matrix is dimensionless.
   Eigen::Matrix3d A = Eigen::Matrix3d::Zero();

@@ -5,7 +5,9 @@
 // (that returns the colour at the neighbours' centroid, about a spacing inside the fluid). The
 // diagnostics measure the interface with it and the wall colour rule reads the interface with
 // it.
+#include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "kernel.h"
 #include "neighbours.h"
@@ -21,8 +23,13 @@ struct ColourFit {
   bool linear = false;
 };
 
-// Empty where no fluid particle is within the kernel support of p.
+// Empty where no fluid particle is within the kernel support of p. Where every fluid particle
+// there has cbar exactly 0 (away from the interface, where the sum has only zero terms) the fit
+// would return exactly value 0 and gradient 0, and that is returned without it. Optional:
+// `nonzero_cells`, grid.MarkCells of the fluid particles with cbar != 0, with which that case
+// is known from the cells alone (the wall colour rule asks it of most walls every step).
 std::optional<ColourFit> FitColour(const State& state, const CellGrid& grid,
-                                   const CubicSpline2D& kernel, double h, const Vec2& p);
+                                   const CubicSpline2D& kernel, double h, const Vec2& p,
+                                   const std::vector<std::uint8_t>* nonzero_cells = nullptr);
 
 }  // namespace droplab

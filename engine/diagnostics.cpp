@@ -92,8 +92,19 @@ std::vector<Vec2> InterfacePoints(const Solver& solver, const Vec2& lo, const Ve
   const int nx = static_cast<int>(std::floor((hi.x() - lo.x()) / step)) + 1;
   const int ny = static_cast<int>(std::floor((hi.y() - lo.y()) / step)) + 1;
   std::vector<double> c(static_cast<size_t>(nx) * ny);
+  // Tens of thousands of samples, most far from the interface: the cell marks spare them the fit
+  // (colour_fit.h), and each is its own, so they are shared out among the threads.
+  const State& s = solver.state();
+  const CellGrid& grid = solver.grid();
+  const std::vector<std::uint8_t> nonzero_cells =
+      grid.MarkCells([&](int j) { return !s.is_wall(j) && s.cbar[j] != 0; });
+#pragma omp parallel for schedule(dynamic, 4)
   for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) c[j * nx + i] = SampleColour(solver, lo + step * Vec2(i, j));
+    for (int i = 0; i < nx; ++i) {
+      const std::optional<ColourFit> fit = FitColour(s, grid, solver.kernel(), solver.params().h(),
+                                                     lo + step * Vec2(i, j), &nonzero_cells);
+      c[j * nx + i] = fit ? fit->value : kNaN;
+    }
   std::vector<Vec2> pts;
   const auto edge = [&](int a, int b, const Vec2& pa, const Vec2& pb) {
     const double ca = c[a], cb = c[b];

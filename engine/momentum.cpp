@@ -41,37 +41,47 @@ void EquationOfState(const Params& p, State& s) {
   }
 }
 
-void Momentum(const Params& p, const CubicSpline2D& kernel, const PairList& pairs,
-              double damping, State& s) {
+void Momentum(const Params& p, const CubicSpline2D& kernel, const PairList& pairs, double damping,
+              State& s, std::vector<MomentumSide>& sides) {
   const double inv_w_dx = 1.0 / kernel.W(p.dx);
   const double eta2 = kEta2OverH2 * p.h() * p.h();
+  const int n = s.size();
+  const int n_phases = static_cast<int>(p.phases.size());
+  sides.resize(static_cast<size_t>(n_phases) * n);
+#pragma omp parallel for schedule(static)
+  for (int j = 0; j < n; ++j) {
+    for (int q = 0; q < n_phases; ++q) {
+      MomentumSide& side = sides[static_cast<size_t>(q) * n + j];
+      if (s.is_wall(j)) {
+        side.rho = p.phases[q].rest_density * s.rho[j];
+        side.mass = side.rho * s.volume[j];
+        side.viscosity = p.phases[q].viscosity;
+      } else {
+        side.rho = s.rho[j];
+        side.mass = s.mass[j];
+        side.viscosity = p.phases[s.phase[j]].viscosity;
+      }
+      side.stress = kArtificialStressEps * std::abs(s.pressure[j]) / (side.rho * side.rho);
+    }
+  }
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < s.n_fluid; ++i) {
-    const Phase& ph = p.phases[s.phase[i]];
-    const double rho_i = s.rho[i], P_i = s.pressure[i], mu_i = ph.viscosity;
-    const double R_i = kArtificialStressEps * std::abs(P_i) / (rho_i * rho_i);
+    const MomentumSide* side = sides.data() + static_cast<size_t>(s.phase[i]) * n;
+    const double rho_i = s.rho[i], P_i = s.pressure[i], mu_i = side[i].viscosity;
+    const double R_i = side[i].stress;
     const Vec2 v_i = s.vel[i];
     Vec2 a = Vec2::Zero();
     for (int k = pairs.begin(i); k < pairs.end(i); ++k) {
       const int j = pairs.j[k];
+      const MomentumSide& sj = side[j];
       const Vec2& g = pairs.grad[k];
-      double rho_j, m_j, mu_j;
-      if (s.is_wall(j)) {
-        rho_j = ph.rest_density * s.rho[j];
-        m_j = rho_j * s.volume[j];
-        mu_j = mu_i;
-      } else {
-        rho_j = s.rho[j];
-        m_j = s.mass[j];
-        mu_j = p.phases[s.phase[j]].viscosity;
-      }
       const double P_j = s.pressure[j];
-      const double R_j = kArtificialStressEps * std::abs(P_j) / (rho_j * rho_j);
-      const double inv_rr = 1.0 / (rho_i * rho_j);
+      const double inv_rr = 1.0 / (rho_i * sj.rho);
       const double f4 = Pow4(pairs.w[k] * inv_w_dx);
-      a -= m_j * ((P_i + P_j) * inv_rr + f4 * (R_i + R_j)) * g;
+      a -= sj.mass * ((P_i + P_j) * inv_rr + f4 * (R_i + sj.stress)) * g;
       const Vec2& x = pairs.xij[k];
-      a += (m_j * (mu_i + mu_j) * inv_rr * x.dot(g) / (x.squaredNorm() + eta2)) * (v_i - s.vel[j]);
+      a += (sj.mass * (mu_i + sj.viscosity) * inv_rr * x.dot(g) / (x.squaredNorm() + eta2)) *
+           (v_i - s.vel[j]);
     }
     s.accel[i] = a + s.accel_surface[i] + p.gravity - damping * v_i;
   }

@@ -17,6 +17,8 @@
 // Density is advanced like position, with the half-step velocities (see solver.h): kicking it
 // together with velocity would integrate the acoustic pair (v, rho) by forward Euler, which
 // grows without bound.
+#include <vector>
+
 #include "kernel.h"
 #include "neighbours.h"
 #include "params.h"
@@ -27,8 +29,15 @@ namespace droplab {
 // d rho / dt from the current positions and velocities; walls enter with zero velocity.
 void Continuity(const PairList& pairs, State& state);
 void EquationOfState(const Params& params, State& state);
-// `damping` is the drag rate in force now (0 when off).
+// What particle j brings to the momentum sum of a fluid particle of phase q: for a wall, the
+// density and mass of q's rest density and q's viscosity. Worked out once per particle and phase,
+// not once per pair.
+struct MomentumSide {
+  double rho, mass, stress, viscosity;  // stress: R_j
+};
+
+// `damping` is the drag rate in force now (0 when off); `sides` is scratch.
 void Momentum(const Params& params, const CubicSpline2D& kernel, const PairList& pairs,
-              double damping, State& state);
+              double damping, State& state, std::vector<MomentumSide>& sides);
 
 }  // namespace droplab

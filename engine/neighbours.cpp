@@ -35,30 +35,6 @@ CellGrid::CellGrid(const Params& p, double support, double skin)
   cell_h_ = size.y() / ny_;
 }
 
-int CellGrid::Wrap(int c, int n, bool periodic) const {
-  if (periodic) return (c % n + n) % n;
-  return (c < 0 || c >= n) ? -1 : c;
-}
-
-int CellGrid::CellX(double x) const {
-  double t = (x - origin_.x()) / cell_w_;
-  if (periodic_[0]) t -= nx_ * std::floor(t / nx_);
-  return std::clamp(static_cast<int>(std::floor(t)), 0, nx_ - 1);
-}
-
-int CellGrid::CellY(double y) const {
-  double t = (y - origin_.y()) / cell_h_;
-  if (periodic_[1]) t -= ny_ * std::floor(t / ny_);
-  return std::clamp(static_cast<int>(std::floor(t)), 0, ny_ - 1);
-}
-
-Vec2 CellGrid::Separation(const Vec2& a, const Vec2& b) const {
-  Vec2 d = a - b;
-  if (periodic_[0]) d.x() -= period_.x() * std::round(d.x() / period_.x());
-  if (periodic_[1]) d.y() -= period_.y() * std::round(d.y() / period_.y());
-  return d;
-}
-
 void CellGrid::Bin(const std::vector<Vec2>& pos) {
   const int n = static_cast<int>(pos.size());
   const int ncells = nx_ * ny_;
@@ -73,6 +49,19 @@ void CellGrid::Bin(const std::vector<Vec2>& pos) {
   cell_items_.resize(n);
   std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (int i = 0; i < n; ++i) cell_items_[fill[particle_cell_[i]]++] = i;
+}
+
+bool CellGrid::AnyMarkedNear(const std::vector<std::uint8_t>& marks, const Vec2& p) const {
+  const int cx = CellX(p.x()), cy = CellY(p.y());
+  for (int dy = -1; dy <= 1; ++dy) {
+    const int y = Wrap(cy + dy, ny_, periodic_[1]);
+    if (y < 0) continue;
+    for (int dxc = -1; dxc <= 1; ++dxc) {
+      const int x = Wrap(cx + dxc, nx_, periodic_[0]);
+      if (x >= 0 && marks[y * nx_ + x]) return true;
+    }
+  }
+  return false;
 }
 
 int CellGrid::NearestFluid(const State& s, const Vec2& p) const {
@@ -122,6 +111,47 @@ void NeighbourList::Rebuild(const State& s) {
   ++rebuilds_;
 }
 
+// Raw pointers, so that the compiler need not reload the vectors' data after every store, and no
+// periodic test where no axis is periodic.
+template <bool kPeriodic>
+void NeighbourList::BuildPairs(const State& s, const CubicSpline2D& kernel, PairList& pairs) const {
+  const int n = s.size();
+  const double support2 = support_ * support_;
+  const Vec2* pos = s.pos.data();
+  const int* cand = cand_.data();
+  const int* cand_offset = cand_offset_.data();
+  int* pj = pairs.j.data();
+  double* pw = pairs.w.data();
+  Vec2* pgrad = pairs.grad.data();
+  Vec2* pxij = pairs.xij.data();
+  int* pcount = pairs.count.data();
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    int k = cand_offset[i];
+    const Vec2 xi = pos[i];
+    const int last = cand_offset[i + 1];
+    for (int c = cand_offset[i]; c < last; ++c) {
+      const int j = cand[c];
+      const Vec2 d = kPeriodic ? grid_.Separation(xi, pos[j]) : Vec2(xi - pos[j]);
+      const double r2 = d.squaredNorm();
+      // Written whatever r is, and kept by moving on: a third of the candidates lie beyond the
+      // support, in no order a branch predictor could follow.
+      pj[k] = j;
+      pw[k] = r2;
+      pxij[k] = d;
+      k += r2 < support2;
+    }
+    const int first = cand_offset[i], count = k - first;
+    pcount[i] = count;
+    // The kernel in a second, branch-free loop over the kept pairs, which the compiler
+    // vectorises: sqrt and division, two to an instruction, are most of the neighbour stage.
+    thread_local std::vector<double> f;
+    f.resize(count);
+    kernel.WAndGradFactors(count, pw + first, pw + first, f.data());
+    for (int m = 0; m < count; ++m) pgrad[first + m] = f[m] * pxij[first + m];
+  }
+}
+
 bool NeighbourList::Update(const State& s, const CubicSpline2D& kernel, PairList& pairs) {
   bool stale = built_at_.size() != s.pos.size();
   if (!stale) {
@@ -145,26 +175,10 @@ bool NeighbourList::Update(const State& s, const CubicSpline2D& kernel, PairList
     pairs.grad.resize(total);
     pairs.xij.resize(total);
   }
-  const double support2 = support_ * support_;
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) {
-    int k = cand_offset_[i];
-    const Vec2 xi = s.pos[i];
-    for (int c = cand_offset_[i]; c < cand_offset_[i + 1]; ++c) {
-      const int j = cand_[c];
-      const Vec2 d = grid_.Separation(xi, s.pos[j]);
-      const double r2 = d.squaredNorm();
-      if (r2 >= support2) continue;
-      double w, f;
-      kernel.WAndGradFactor(std::sqrt(r2), w, f);
-      pairs.j[k] = j;
-      pairs.w[k] = w;
-      pairs.grad[k] = f * d;
-      pairs.xij[k] = d;
-      ++k;
-    }
-    pairs.count[i] = k - cand_offset_[i];
-  }
+  if (grid_.periodic_[0] || grid_.periodic_[1])
+    BuildPairs<true>(s, kernel, pairs);
+  else
+    BuildPairs<false>(s, kernel, pairs);
   return stale;
 }
 

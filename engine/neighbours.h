@@ -8,6 +8,9 @@
 //    gradient of each pair: the later passes read these instead of recomputing distances.
 // Each particle sums its own list in that order, so results depend neither on the number of
 // threads nor on when the candidates were last rebuilt.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "kernel.h"
@@ -44,13 +47,45 @@ class CellGrid {
   // Calls f(j, x_p - x_j, r^2) for every particle j within the support of point p.
   template <class F>
   void ForEachNear(const std::vector<Vec2>& pos, const Vec2& p, F&& f) const;
+  // Whether pred(j) holds for some particle j within the support of p; stops at the first.
+  template <class P>
+  bool AnyNear(const std::vector<Vec2>& pos, const Vec2& p, P&& pred) const;
 
-  Vec2 Separation(const Vec2& a, const Vec2& b) const;  // a - b, nearest periodic image
+  // Per cell, whether a particle binned in it satisfies pred(j); with AnyMarkedNear a query can
+  // learn that no particle near a point does without visiting the particles.
+  template <class P>
+  std::vector<std::uint8_t> MarkCells(P&& pred) const;
+  // Whether a cell that a query within the support of p visits is marked.
+  bool AnyMarkedNear(const std::vector<std::uint8_t>& marks, const Vec2& p) const;
+
+  // a - b, nearest periodic image. Inline with the cell lookups: the pair loops call them for
+  // every candidate, and a call each cost 7 % of a wetting run.
+  Vec2 Separation(const Vec2& a, const Vec2& b) const {
+    Vec2 d = a - b;
+    if (periodic_[0]) d.x() -= period_.x() * std::round(d.x() / period_.x());
+    if (periodic_[1]) d.y() -= period_.y() * std::round(d.y() / period_.y());
+    return d;
+  }
 
  private:
-  int CellX(double x) const;
-  int CellY(double y) const;
-  int Wrap(int c, int n, bool periodic) const;
+  int CellX(double x) const {
+    double t = (x - origin_.x()) / cell_w_;
+    if (periodic_[0]) t -= nx_ * std::floor(t / nx_);
+    return std::clamp(static_cast<int>(std::floor(t)), 0, nx_ - 1);
+  }
+  int CellY(double y) const {
+    double t = (y - origin_.y()) / cell_h_;
+    if (periodic_[1]) t -= ny_ * std::floor(t / ny_);
+    return std::clamp(static_cast<int>(std::floor(t)), 0, ny_ - 1);
+  }
+  // Calls f(j, x_p - x_j, r^2) for the particles within `radius` of p until f returns true;
+  // returns whether it did.
+  template <class F>
+  bool VisitWithin(const std::vector<Vec2>& pos, const Vec2& p, double radius, F&& f) const;
+  static int Wrap(int c, int n, bool periodic) {
+    if (periodic) return (c % n + n) % n;
+    return (c < 0 || c >= n) ? -1 : c;
+  }
 
   Vec2 origin_, period_;
   std::array<bool, 2> periodic_;
@@ -71,6 +106,20 @@ void CellGrid::ForEachNear(const std::vector<Vec2>& pos, const Vec2& p, F&& f) c
 template <class F>
 void CellGrid::ForEachWithin(const std::vector<Vec2>& pos, const Vec2& p, double radius,
                              F&& f) const {
+  VisitWithin(pos, p, radius, [&](int j, const Vec2& d, double r2) {
+    f(j, d, r2);
+    return false;
+  });
+}
+
+template <class P>
+bool CellGrid::AnyNear(const std::vector<Vec2>& pos, const Vec2& p, P&& pred) const {
+  return VisitWithin(pos, p, support_, [&](int j, const Vec2&, double) { return pred(j); });
+}
+
+template <class F>
+bool CellGrid::VisitWithin(const std::vector<Vec2>& pos, const Vec2& p, double radius,
+                           F&& f) const {
   const double radius2 = radius * radius;
   const int cx = CellX(p.x()), cy = CellY(p.y());
   for (int dy = -1; dy <= 1; ++dy) {
@@ -84,10 +133,20 @@ void CellGrid::ForEachWithin(const std::vector<Vec2>& pos, const Vec2& p, double
         const int j = cell_items_[k];
         const Vec2 d = Separation(p, pos[j]);
         const double r2 = d.squaredNorm();
-        if (r2 < radius2) f(j, d, r2);
+        if (r2 < radius2 && f(j, d, r2)) return true;
       }
     }
   }
+  return false;
+}
+
+template <class P>
+std::vector<std::uint8_t> CellGrid::MarkCells(P&& pred) const {
+  std::vector<std::uint8_t> marks(nx_ * ny_, 0);
+  for (int c = 0; c < nx_ * ny_; ++c)
+    for (int k = cell_start_[c]; k < cell_start_[c + 1] && !marks[c]; ++k)
+      marks[c] = pred(cell_items_[k]);
+  return marks;
 }
 
 // The candidate lists and the per-step pair list (level 2 above).
@@ -102,6 +161,8 @@ class NeighbourList {
 
  private:
   void Rebuild(const State& state);
+  template <bool kPeriodic>
+  void BuildPairs(const State& state, const CubicSpline2D& kernel, PairList& pairs) const;
 
   CellGrid grid_;
   double support_, skin_;

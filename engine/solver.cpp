@@ -110,7 +110,7 @@ void Solver::Evaluate(double dt) {
   timer.Lap(kStageCurvature);
   SurfaceForce(params_, s);
   const double damping = s.time < params_.damping_until ? params_.damping_rate : 0.0;
-  Momentum(params_, kernel_, pairs_, damping, s);
+  Momentum(params_, kernel_, pairs_, damping, s, momentum_scratch_);
   timer.Lap(kStageForces);
 }
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "kernel.h"
+#include "momentum.h"
 #include "neighbours.h"
 #include "params.h"
 #include "state.h"
@@ -84,6 +85,7 @@ class Solver {
   State state_;
   PairList pairs_;
   std::vector<int> contact_scratch_;
+  std::vector<MomentumSide> momentum_scratch_;
   std::vector<double> contact_r2_scratch_;
   std::vector<bool> event_done_;
   Profile profile_;

@@ -24,14 +24,17 @@ void AssignWallColour(const Params& p, const CubicSpline2D& kernel, const CellGr
   // degree drop spreads to +5.9 % rather than +5.2 %, and the 30 degree tank stops at -0.9 %
   // rather than +0.4 %). Far from the interface, and where a stray particle lifts cbar a little,
   // the fraction is 0 or 1, so a lone main-phase particle on the wall is not widened into it.
+  const std::vector<std::uint8_t> nonzero_cells =
+      grid.MarkCells([&](int j) { return !s.is_wall(j) && s.cbar[j] != 0; });
   const auto main_fraction_at = [&](const Vec2& x) {
-    const std::optional<ColourFit> fit = FitColour(s, grid, kernel, p.h(), x);
+    const std::optional<ColourFit> fit = FitColour(s, grid, kernel, p.h(), x, &nonzero_cells);
     if (!fit) return -1.0;
     const double change_per_spacing = fit->gradient.norm() * p.dx;
     if (!fit->linear || change_per_spacing < 1e-3) return fit->value >= 0.5 ? 1.0 : 0.0;
     return std::clamp(0.5 + (fit->value - 0.5) / change_per_spacing, 0.0, 1.0);
   };
-#pragma omp parallel for schedule(static)
+  // Dynamic: the walls near the drop need fits, the others not, and the walls come side by side.
+#pragma omp parallel for schedule(dynamic, 32)
   for (int k = 0; k < nw; ++k) {
     const Vec2& probe = s.wall_probe[k];
     // The colour straight in front, looked up only where it is used: most wall particles under

@@ -1,9 +1,12 @@
 // The cubic spline on a square lattice: partition of unity, first moments, and dW/dr.
+#include "engine/kernel.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <vector>
 
-#include "engine/kernel.h"
 #include "engine/vec.h"
 
 namespace droplab {
@@ -65,6 +68,28 @@ TEST(Kernel, DerivativeMatchesFiniteDifference) {
   }
   EXPECT_EQ(k.W(1.4), 0.0);
   EXPECT_EQ(k.dWdr(1.4), 0.0);
+}
+
+TEST(Kernel, FourAtATimeIsTheSameToTheBit) {
+  // The pair loop evaluates the kernel in fours (WAndGradFactors); the results must be those of
+  // WAndGradFactor exactly, or runs would change with the number of candidates per particle.
+  const CubicSpline2D k(0.7);
+  std::vector<double> r2;
+  for (double r = 0; r < 1.4; r += 0.0137) r2.push_back(r * r);
+  // The edges: r = h and r = 2h, and squared distances whose root rounds to 2h.
+  for (double r : {0.7, std::nextafter(0.7, 0.0), std::nextafter(0.7, 1.0), 1.4})
+    r2.push_back(r * r);
+  r2.push_back(std::nextafter(1.4 * 1.4, 0.0));
+  r2.push_back(1.4 * 1.4 * (1 - 1e-16));
+  r2.push_back(0.3);  // 110 values: the last two take the one-at-a-time tail
+  std::vector<double> w(r2.size()), f(r2.size());
+  k.WAndGradFactors(static_cast<int>(r2.size()), r2.data(), w.data(), f.data());
+  for (size_t n = 0; n < r2.size(); ++n) {
+    double w1, f1;
+    k.WAndGradFactor(std::sqrt(r2[n]), w1, f1);
+    EXPECT_EQ(std::memcmp(&w[n], &w1, sizeof w1), 0) << "W at r^2 = " << r2[n];
+    EXPECT_EQ(std::memcmp(&f[n], &f1, sizeof f1), 0) << "f at r^2 = " << r2[n];
+  }
 }
 
 }  // namespace

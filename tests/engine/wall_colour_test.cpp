@@ -7,9 +7,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 
 #include "app/case/case_file.h"
+#include "engine/colour_fit.h"
 #include "engine/setup.h"
 #include "engine/solver.h"
 #include "engine/wall_adhesion.h"
@@ -53,6 +55,38 @@ void CheckContinuedLine(double theta_deg) {
 TEST(WallColour, ContinuesTheInterfaceAt30Degrees) { CheckContinuedLine(30); }
 TEST(WallColour, ContinuesTheInterfaceAt60Degrees) { CheckContinuedLine(60); }
 TEST(WallColour, ContinuesTheInterfaceAt120Degrees) { CheckContinuedLine(120); }
+
+TEST(WallColour, CellMarksSkipOnlyFitsThatGiveZero) {
+  // The wall colour rule skips the fit where no marked cell is near (colour_fit.h). Across the
+  // spreading drop, walls and the space outside, the fit with marks must be the fit without,
+  // bit for bit, and both kinds of point must occur.
+  Solver solver(LoadCase(test::CasePath("wetting")).params);
+  for (int k = 0; k < 20; ++k) ASSERT_FALSE(solver.Step(1.0).has_value());
+  const State& s = solver.state();
+  const CellGrid& grid = solver.grid();
+  const std::vector<std::uint8_t> marks =
+      grid.MarkCells([&](int j) { return !s.is_wall(j) && s.cbar[j] != 0; });
+  const Params& p = solver.params();
+  const double h = p.h();
+  int skipped = 0, fitted = 0, empty = 0;
+  for (double y = p.domain_min.y() - 8 * p.dx; y < p.domain_max.y() + 8 * p.dx; y += 0.7 * p.dx)
+    for (double x = p.domain_min.x() - 8 * p.dx; x < p.domain_max.x() + 8 * p.dx; x += 0.7 * p.dx) {
+      const Vec2 at(x, y);
+      const auto plain = FitColour(s, grid, solver.kernel(), h, at);
+      const auto marked = FitColour(s, grid, solver.kernel(), h, at, &marks);
+      ASSERT_EQ(plain.has_value(), marked.has_value()) << "at (" << x << ", " << y << ")";
+      if (!plain) {
+        ++empty;
+        continue;
+      }
+      EXPECT_EQ(std::memcmp(&plain->value, &marked->value, sizeof(double)), 0);
+      EXPECT_EQ(plain->gradient, marked->gradient);
+      ++(grid.AnyMarkedNear(marks, at) ? fitted : skipped);
+    }
+  EXPECT_GT(skipped, 1000);
+  EXPECT_GT(fitted, 100);
+  EXPECT_GT(empty, 100);
+}
 
 }  // namespace
 }  // namespace droplab
