@@ -60,10 +60,15 @@ class CellGrid {
 
   // a - b, nearest periodic image. Inline with the cell lookups: the pair loops call them for
   // every candidate, and a call each cost 7 % of a wetting run.
+  // Most pairs are nearer than half a period, where the image is the pair itself and the round
+  // (a libm call on this instruction set) is skipped.
   Vec2 Separation(const Vec2& a, const Vec2& b) const {
     Vec2 d = a - b;
-    if (periodic_[0]) d.x() -= period_.x() * std::round(d.x() / period_.x());
-    if (periodic_[1]) d.y() -= period_.y() * std::round(d.y() / period_.y());
+    for (int axis = 0; axis < 2; ++axis) {
+      if (!periodic_[axis]) continue;
+      const double periods = d[axis] / period_[axis];
+      if (!(std::abs(periods) < 0.5)) d[axis] -= period_[axis] * std::round(periods);
+    }
     return d;
   }
 
