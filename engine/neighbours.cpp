@@ -25,6 +25,7 @@ CellGrid::CellGrid(const Params& p, double support, double skin)
   }
   origin_ = lo;
   period_ = p.domain_max - p.domain_min;
+  quarter_period_ = 0.25 * period_;
   const Vec2 size = hi - lo;
   nx_ = std::max(1, static_cast<int>(std::floor(size.x() / reach)));
   ny_ = std::max(1, static_cast<int>(std::floor(size.y() / reach)));

@@ -60,14 +60,14 @@ class CellGrid {
 
   // a - b, nearest periodic image. Inline with the cell lookups: the pair loops call them for
   // every candidate, and a call each cost 7 % of a wetting run.
-  // Most pairs are nearer than half a period, where the image is the pair itself and the round
-  // (a libm call on this instruction set) is skipped.
+  // Nearly all pairs are nearer than a quarter period, where the image is the pair itself (the
+  // round below gives 0 there, and no rounding of the quotient can make it 1/2): the division
+  // and the round, a libm call on this instruction set, are skipped.
   Vec2 Separation(const Vec2& a, const Vec2& b) const {
     Vec2 d = a - b;
     for (int axis = 0; axis < 2; ++axis) {
-      if (!periodic_[axis]) continue;
-      const double periods = d[axis] / period_[axis];
-      if (!(std::abs(periods) < 0.5)) d[axis] -= period_[axis] * std::round(periods);
+      if (!periodic_[axis] || std::abs(d[axis]) < quarter_period_[axis]) continue;
+      d[axis] -= period_[axis] * std::round(d[axis] / period_[axis]);
     }
     return d;
   }
@@ -92,7 +92,7 @@ class CellGrid {
     return (c < 0 || c >= n) ? -1 : c;
   }
 
-  Vec2 origin_, period_;
+  Vec2 origin_, period_, quarter_period_;
   std::array<bool, 2> periodic_;
   double support_, support2_;
   int nx_, ny_;

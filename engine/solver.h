@@ -22,15 +22,16 @@
 
 namespace droplab {
 
+// The solver's stages in the order a step runs them, timed apart (Profile, droplab run --profile).
 enum Stage {
-  kStageNeighbours,
-  kStageWalls,
-  kStageColour,
-  kStageNormals,
-  kStageAdhesion,
-  kStageCurvature,
-  kStageForces,
-  kStageIntegrate,
+  kStageNeighbours,  // candidates when stale, the pairs with kernel values and gradients
+  kStageWalls,       // continuity, density, equation of state, wall colour and extrapolation
+  kStageColour,      // smoothed colour cbar
+  kStageNormals,     // CSPM normals
+  kStageAdhesion,    // contact-angle turn of the normals
+  kStageCurvature,   // CSPM curvature
+  kStageForces,      // surface force and momentum
+  kStageIntegrate,   // the kicks and the drift, events
   kStageCount
 };
 inline constexpr std::array<const char*, kStageCount> kStageNames = {

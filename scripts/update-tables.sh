@@ -6,14 +6,18 @@
 #   render speed             build/bench/droplab_render_bench
 #   recording overhead       droplab run against droplab record of each paper case
 #   session speed            droplab run against droplab session of the wetting case
+#   solver profile           droplab run --profile of each paper case
+#   time to answer           three runs on 1 and 2 threads, by this commit and by the commit
+#                            before the speed work (07953e6, built once under out/speed-base)
 #   case-file keys           build/app/droplab keys
 # Each table is replaced between its <!-- NAME:begin --> and <!-- NAME:end --> markers.
 #   scripts/update-tables.sh                  every table
-#   scripts/update-tables.sh --only NAME...   just these (keys accuracy speed render_speed
-#                                             recording session_speed)
+#   scripts/update-tables.sh --only NAME...   just these (keys accuracy speed profile
+#                                             time_to_answer render_speed recording
+#                                             session_speed)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-tables="keys accuracy speed render_speed recording session_speed"
+tables="keys accuracy speed profile time_to_answer render_speed recording session_speed"
 only=""
 if [[ ${1:-} == --only ]]; then
   shift
@@ -62,6 +66,90 @@ if want speed; then
       # columns: name,iterations,real_time,cpu_time,time_unit,bytes,items,label,error_occurred,error_message,particle_steps_per_second,particles,threads
       printf "| %d | %d | %.2f | %.3g |\n", $12, $13, $3, $11 }'
 } | replace README.md speed
+fi
+
+if want profile; then
+{
+  echo "Measured on $machine, $(date -u +%Y-%m-%d), by \`scripts/update-tables.sh\`: each paper case"
+  echo "run to its \`time.end\` with \`droplab run --profile\` on 2 threads; microseconds of wall time"
+  echo "per step in each stage (\`engine/solver.h\`), and its share of the run."
+  echo
+  echo "| stage | tank | wetting | shear |"
+  echo "| --- | --- | --- | --- |"
+  for c in tank wetting shear; do
+    build/app/droplab run "cases/$c.toml" --quiet --profile --threads 2 --out "out/profile/$c" 2>/dev/null
+  done
+  for c in tank wetting shear; do
+    awk -v c="$c" '
+      /"steps":/ { gsub(/[^0-9]/, ""); steps = $0 }
+      /"profile_seconds"/ { on = 1; next }
+      on && /}/ { on = 0 }
+      on { line = $0; sub(/^ *"/, "", line); name = line; sub(/".*/, "", name)
+           value = line; sub(/.*: */, "", value); sub(/,$/, "", value)
+           print c "\t" name "\t" value "\t" steps }' "out/profile/$c/summary.json"
+  done | awk -F'\t' '
+    { s[$1, $2] = $3; total[$1] += $3; steps[$1] = $4; if (!($2 in seen)) { seen[$2] = 1; order[++n] = $2 } }
+    END {
+      for (k = 1; k <= n; ++k) {
+        row = "| " order[k]
+        split("tank wetting shear", cs, " ")
+        for (m = 1; m <= 3; ++m)
+          row = row sprintf(" | %.0f (%.0f %%)", 1e6 * s[cs[m], order[k]] / steps[cs[m]],
+                            100 * s[cs[m], order[k]] / total[cs[m]])
+        print row " |"
+      }
+      row = "| all"
+      for (m = 1; m <= 3; ++m) row = row sprintf(" | %.0f", 1e6 * total[cs[m]] / steps[cs[m]])
+      print row " |"
+    }'
+} | replace README.md profile
+fi
+
+if want time_to_answer; then
+  base=07953e6
+  if [[ ! -x out/speed-base/build/app/droplab ]]; then
+    rm -rf out/speed-base
+    git worktree prune
+    git worktree add --detach out/speed-base/src "$base" >/dev/null
+    cmake -S out/speed-base/src -B out/speed-base/build -DCMAKE_BUILD_TYPE=Release >/dev/null
+    cmake --build out/speed-base/build -j "$(nproc)" --target droplab >/dev/null
+  fi
+  answer() {  # answer BINARY CASES-DIR NAME THREADS: wall seconds of the whole command
+    local bin=$1 cases=$2 name=$3 threads=$4 t0 t1
+    local -a run
+    case $name in
+      wetting) run=("$cases/wetting.toml" --set time.end=2e-3) ;;
+      tank) run=("$cases/tank.toml" --set walls.left.contact_angle=60 --set walls.right.contact_angle=60
+                 --set walls.top.contact_angle=90 --set walls.bottom.contact_angle=90
+                 --set damping.rate=250 --set time.end=60e-3 --set time.output_interval=1e-3) ;;
+      shear) run=("$cases/shear.toml") ;;
+    esac
+    t0=$(date +%s.%N)
+    "$bin" run "${run[@]}" --quiet --threads "$threads" --out "out/time_to_answer/$name" >/dev/null
+    t1=$(date +%s.%N)
+    awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.1f", b - a }'
+  }
+  {
+    echo "Measured on $machine, $(date -u +%Y-%m-%d), by \`scripts/update-tables.sh\`: wall seconds of"
+    echo "the whole \`droplab run\`, by this commit and by $base (the commit before the speed work,"
+    echo "issue 14), one after the other."
+    echo
+    echo "| run | simulated | before, 1 thread | now, 1 thread | before, 2 threads | now, 2 threads |"
+    echo "| --- | --- | --- | --- | --- | --- |"
+    for name in wetting tank shear; do
+      case $name in
+        wetting) label="wetting, undamped (\`--set time.end=2e-3\`)"; span="2 ms" ;;
+        tank) label="tank at 60 degrees, damped (the validation run tank_60)"; span="60 ms" ;;
+        shear) label="shear (\`cases/shear.toml\`)"; span="0.34 ms" ;;
+      esac
+      row="| $label | $span"
+      for threads in 1 2; do
+        row="$row | $(answer out/speed-base/build/app/droplab out/speed-base/src/cases "$name" "$threads")"
+        row="$row | $(answer build/app/droplab cases "$name" "$threads")"
+      done
+      echo "$row |"
+    done
+  } | replace README.md time_to_answer
 fi
 
 if want render_speed; then
