@@ -31,5 +31,11 @@ struct ColourFit {
 std::optional<ColourFit> FitColour(const State& state, const CellGrid& grid,
                                    const CubicSpline2D& kernel, double h, const Vec2& p,
                                    const std::vector<std::uint8_t>* nonzero_cells = nullptr);
+// The same fit, with the fluid particles to consider given: `candidates`, ascending, must hold
+// every fluid particle within the support of p (those farther are passed over), as a list kept
+// between steps does (wall_adhesion.h). The result is FitColour's to the bit.
+std::optional<ColourFit> FitColourAmong(const State& state, const CellGrid& grid,
+                                        const CubicSpline2D& kernel, double h, const Vec2& p,
+                                        const int* candidates, int count);
 
 }  // namespace droplab

@@ -63,6 +63,9 @@ class CellGrid {
   // Nearly all pairs are nearer than a quarter period, where the image is the pair itself (the
   // round below gives 0 there, and no rounding of the quotient can make it 1/2): the division
   // and the round, a libm call on this instruction set, are skipped.
+  double support() const { return support_; }
+  double cell_size() const { return std::min(cell_w_, cell_h_); }
+
   Vec2 Separation(const Vec2& a, const Vec2& b) const {
     Vec2 d = a - b;
     for (int axis = 0; axis < 2; ++axis) {
@@ -162,6 +165,7 @@ class NeighbourList {
   // Rebuilds the candidates if needed, then the pairs; returns whether it rebuilt.
   bool Update(const State& state, const CubicSpline2D& kernel, PairList& pairs);
   const CellGrid& grid() const { return grid_; }
+  double skin() const { return skin_; }
   long long rebuilds() const { return rebuilds_; }
 
  private:

@@ -96,7 +96,7 @@ void Solver::Evaluate(double dt) {
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < s.n_fluid; ++i) s.rho[i] += dt * s.drho[i];
   EquationOfState(params_, s);
-  AssignWallColour(params_, kernel_, neighbours_.grid(), s);
+  AssignWallColour(params_, kernel_, neighbours_, s, wall_readings_);
   ExtrapolateWalls(params_, pairs_, s);
   timer.Lap(kStageWalls);
   SmoothColour(kernel_, pairs_, s);

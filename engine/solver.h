@@ -19,6 +19,7 @@
 #include "params.h"
 #include "state.h"
 #include "time_step.h"
+#include "wall_adhesion.h"
 
 namespace droplab {
 
@@ -62,6 +63,7 @@ class Solver {
   const Params& params() const { return params_; }
   const State& state() const { return state_; }
   const CellGrid& grid() const { return neighbours_.grid(); }
+  const NeighbourList& neighbours() const { return neighbours_; }
   const CubicSpline2D& kernel() const { return kernel_; }
   const Profile& profile() const { return profile_; }
   StepLimits limits() const { return limits_; }
@@ -85,6 +87,7 @@ class Solver {
   NeighbourList neighbours_;
   State state_;
   PairList pairs_;
+  WallReadings wall_readings_;
   std::vector<int> contact_scratch_;
   std::vector<MomentumSide> momentum_scratch_;
   std::vector<double> contact_r2_scratch_;

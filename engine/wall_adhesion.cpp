@@ -2,16 +2,76 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include "colour_fit.h"
 
 namespace droplab {
 
-void AssignWallColour(const Params& p, const CubicSpline2D& kernel, const CellGrid& grid,
-                      State& s) {
-  const int nw = s.n_wall();
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The two points wall particle k reads under the contact-angle rule: the interface, continued
+// straight at theta, crosses the particle's row |x - probe| cot(theta) along the wall from where
+// it crosses the probe's row. NaN where the particle reads straight ahead instead.
+std::pair<Vec2, Vec2> ReadingPoints(const Params& p, const State& s, int k) {
   const bool along_angle = p.wall_colour == WallColourRule::kAlongContactAngle;
+  if (!along_angle || s.wall_side[k] < 0 || s.wall_cos[k] == 0)
+    return {Vec2(kNaN, kNaN), Vec2(kNaN, kNaN)};
+  const Vec2& probe = s.wall_probe[k];
+  const double shift =
+      (s.pos[s.n_fluid + k] - probe).norm() * std::abs(s.wall_cos[k]) / s.wall_sin[k];
+  const Vec2 t(-s.wall_normal[k].y(), s.wall_normal[k].x());
+  return {probe + shift * t, probe - shift * t};
+}
+
+bool SamePoints(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t q = 0; q < a.size(); ++q)
+    for (int c = 0; c < 2; ++c)
+      if (!(a[q][c] == b[q][c]) && !(std::isnan(a[q][c]) && std::isnan(b[q][c]))) return false;
+  return true;
+}
+
+void BuildReadings(const State& s, const NeighbourList& neighbours, WallReadings& r) {
+  const CellGrid& grid = neighbours.grid();
+  const double reach = grid.support() + neighbours.skin();
+  const int n_points = static_cast<int>(r.points.size());
+  std::vector<std::vector<int>> near(n_points);
+#pragma omp parallel for schedule(dynamic, 32)
+  for (int q = 0; q < n_points; ++q) {
+    if (std::isnan(r.points[q].x())) continue;
+    grid.ForEachWithin(s.pos, r.points[q], reach, [&](int j, const Vec2&, double) {
+      if (!s.is_wall(j)) near[q].push_back(j);
+    });
+    std::sort(near[q].begin(), near[q].end());
+  }
+  r.offset.assign(n_points + 1, 0);
+  for (int q = 0; q < n_points; ++q)
+    r.offset[q + 1] = r.offset[q] + static_cast<int>(near[q].size());
+  r.fluid.resize(r.offset[n_points]);
+  for (int q = 0; q < n_points; ++q)
+    std::copy(near[q].begin(), near[q].end(), r.fluid.begin() + r.offset[q]);
+  r.built_at_rebuild = neighbours.rebuilds();
+}
+
+}  // namespace
+
+void AssignWallColour(const Params& p, const CubicSpline2D& kernel, const NeighbourList& neighbours,
+                      State& s, WallReadings& readings) {
+  const CellGrid& grid = neighbours.grid();
+  const int nw = s.n_wall();
+  std::vector<Vec2> points(2 * nw);
+  for (int k = 0; k < nw; ++k) std::tie(points[2 * k], points[2 * k + 1]) = ReadingPoints(p, s, k);
+  if (readings.built_at_rebuild != neighbours.rebuilds() || !SamePoints(points, readings.points)) {
+    readings.points = std::move(points);
+    BuildReadings(s, neighbours, readings);
+  }
   const auto colour_at = [&](const Vec2& x) {
     const int f = grid.NearestFluid(s, x);
     return f >= 0 ? s.colour[f] : -1.0;  // -1: no fluid there
@@ -26,8 +86,19 @@ void AssignWallColour(const Params& p, const CubicSpline2D& kernel, const CellGr
   // the fraction is 0 or 1, so a lone main-phase particle on the wall is not widened into it.
   const std::vector<std::uint8_t> nonzero_cells =
       grid.MarkCells([&](int j) { return !s.is_wall(j) && s.cbar[j] != 0; });
-  const auto main_fraction_at = [&](const Vec2& x) {
-    const std::optional<ColourFit> fit = FitColour(s, grid, kernel, p.h(), x, &nonzero_cells);
+  const double support2 = grid.support() * grid.support();
+  const auto main_fraction_at = [&](int q) {
+    const Vec2& x = readings.points[q];
+    std::optional<ColourFit> fit;
+    const int* near = readings.fluid.data() + readings.offset[q];
+    const int count = readings.offset[q + 1] - readings.offset[q];
+    if (grid.AnyMarkedNear(nonzero_cells, x)) {
+      fit = FitColourAmong(s, grid, kernel, p.h(), x, near, count);
+    } else if (std::any_of(near, near + count, [&](int j) {
+                 return grid.Separation(x, s.pos[j]).squaredNorm() < support2;
+               })) {
+      fit = ColourFit{};  // every cbar near is 0, and so would the fit be (colour_fit.h)
+    }
     if (!fit) return -1.0;
     const double change_per_spacing = fit->gradient.norm() * p.dx;
     if (!fit->linear || change_per_spacing < 1e-3) return fit->value >= 0.5 ? 1.0 : 0.0;
@@ -36,19 +107,13 @@ void AssignWallColour(const Params& p, const CubicSpline2D& kernel, const CellGr
   // Dynamic: the walls near the drop need fits, the others not, and the walls come side by side.
 #pragma omp parallel for schedule(dynamic, 32)
   for (int k = 0; k < nw; ++k) {
-    const Vec2& probe = s.wall_probe[k];
     // The colour straight in front, looked up only where it is used: most wall particles under
-    // the default rule read the shifted probes instead.
-    const auto straight = [&] { return colour_at(probe); };
+    // the default rule read the shifted points instead.
+    const auto straight = [&] { return colour_at(s.wall_probe[k]); };
     double c;
-    if (along_angle && s.wall_side[k] >= 0 && s.wall_cos[k] != 0) {
-      // The interface, continued straight at theta, crosses the wall particle's row
-      // |x - probe| cot(theta) along the wall from where it crosses the probe's row.
-      const double shift = (s.pos[s.n_fluid + k] - probe).norm() * std::abs(s.wall_cos[k]) /
-                           s.wall_sin[k];
-      const Vec2 t(-s.wall_normal[k].y(), s.wall_normal[k].x());
-      const double a = main_fraction_at(probe + shift * t);
-      const double b = main_fraction_at(probe - shift * t);
+    if (!std::isnan(readings.points[2 * k].x())) {
+      const double a = main_fraction_at(2 * k);
+      const double b = main_fraction_at(2 * k + 1);
       const double known_a = a >= 0 ? a : straight(), known_b = b >= 0 ? b : straight();
       c = s.wall_cos[k] > 0 ? std::max(known_a, known_b) : std::min(known_a, known_b);
     } else {
@@ -56,6 +121,12 @@ void AssignWallColour(const Params& p, const CubicSpline2D& kernel, const CellGr
     }
     s.colour[s.n_fluid + k] = c >= 0 ? c : 0.0;
   }
+}
+
+void AssignWallColour(const Params& p, const CubicSpline2D& kernel, const NeighbourList& neighbours,
+                      State& s) {
+  WallReadings readings;
+  AssignWallColour(p, kernel, neighbours, s, readings);
 }
 
 Vec2 TurnToContactAngle(const Vec2& n, const Vec2& nw, double cos_t, double sin_t) {

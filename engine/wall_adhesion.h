@@ -27,6 +27,8 @@
 //    turned (default: the first fluid layer). METHOD.md turns all within 2h; that leaves the
 //    interface within 2h of the wall without curvature of its own (every normal there is the
 //    same), and it lies there as if the angle were 90 degrees.
+#include <vector>
+
 #include "kernel.h"
 #include "neighbours.h"
 #include "params.h"
@@ -34,8 +36,23 @@
 
 namespace droplab {
 
-void AssignWallColour(const Params& params, const CubicSpline2D& kernel, const CellGrid& grid,
-                      State& state);
+// The fluid particles near the points each wall particle reads its colour at (its probe shifted
+// both ways along the wall), kept between steps like the pair candidates: every fluid particle
+// within the support plus the neighbour skin, ascending. Rebuilt when the neighbour list
+// rebuilds its candidates or the points move (a new contact angle), so that a step's fits
+// filter a short list instead of searching the grid and sorting (the tank's walls read water
+// nearly everywhere, and their fits were 30 % of its step).
+struct WallReadings {
+  long long built_at_rebuild = -1;  // NeighbourList::rebuilds() when built
+  std::vector<Vec2> points;         // 2 per wall particle; NaN where it reads straight ahead
+  std::vector<int> offset, fluid;   // fluid[offset[q], offset[q + 1]) near points[q]
+};
+
+void AssignWallColour(const Params& params, const CubicSpline2D& kernel,
+                      const NeighbourList& neighbours, State& state, WallReadings& readings);
+// The same without lists kept between calls (tests).
+void AssignWallColour(const Params& params, const CubicSpline2D& kernel,
+                      const NeighbourList& neighbours, State& state);
 
 // Turns the normal n to the contact angle; returns n unchanged where n is parallel to nhat_w
 // (no in-wall direction to turn towards) or zero.
