@@ -25,7 +25,8 @@ void Continuity(const PairList& pairs, State& s) {
     for (int k = pairs.begin(i); k < pairs.end(i); ++k) {
       const int j = pairs.j[k];
       const Vec2 v_ij = s.is_wall(j) ? v_i : Vec2(v_i - s.vel[j]);
-      drho += v_ij.dot(pairs.grad[k]);
+      const Vec2 g = pairs.f[k] * pairs.xij(s, i, k);
+      drho += v_ij.dot(g);
     }
     s.drho[i] = s.mass[i] * drho;
   }
@@ -74,12 +75,12 @@ void Momentum(const Params& p, const CubicSpline2D& kernel, const PairList& pair
     for (int k = pairs.begin(i); k < pairs.end(i); ++k) {
       const int j = pairs.j[k];
       const MomentumSide& sj = side[j];
-      const Vec2& g = pairs.grad[k];
+      const Vec2 x = pairs.xij(s, i, k);
+      const Vec2 g = pairs.f[k] * x;
       const double P_j = s.pressure[j];
       const double inv_rr = 1.0 / (rho_i * sj.rho);
       const double f4 = Pow4(pairs.w[k] * inv_w_dx);
       a -= sj.mass * ((P_i + P_j) * inv_rr + f4 * (R_i + sj.stress)) * g;
-      const Vec2& x = pairs.xij[k];
       a += (sj.mass * (mu_i + sj.viscosity) * inv_rr * x.dot(g) / (x.squaredNorm() + eta2)) *
            (v_i - s.vel[j]);
     }

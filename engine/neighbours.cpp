@@ -6,8 +6,13 @@
 
 namespace droplab {
 
+PeriodicBox::PeriodicBox(const Params& p)
+    : periodic_(p.periodic),
+      period_(p.domain_max - p.domain_min),
+      quarter_period_(0.25 * (p.domain_max - p.domain_min)) {}
+
 CellGrid::CellGrid(const Params& p, double support, double skin)
-    : periodic_(p.periodic), support_(support), support2_(support * support) {
+    : box_(p), periodic_(p.periodic), support_(support), support2_(support * support) {
   const double reach = support + skin;
   Vec2 lo = p.domain_min, hi = p.domain_max;
   const double margin = 4.0 * support;
@@ -24,8 +29,6 @@ CellGrid::CellGrid(const Params& p, double support, double skin)
     grow(kTop, hi.y(), +1);
   }
   origin_ = lo;
-  period_ = p.domain_max - p.domain_min;
-  quarter_period_ = 0.25 * period_;
   const Vec2 size = hi - lo;
   nx_ = std::max(1, static_cast<int>(std::floor(size.x() / reach)));
   ny_ = std::max(1, static_cast<int>(std::floor(size.y() / reach)));
@@ -123,9 +126,9 @@ void NeighbourList::BuildPairs(const State& s, const CubicSpline2D& kernel, Pair
   const int* cand_offset = cand_offset_.data();
   int* pj = pairs.j.data();
   double* pw = pairs.w.data();
-  Vec2* pgrad = pairs.grad.data();
-  Vec2* pxij = pairs.xij.data();
+  double* pf = pairs.f.data();
   int* pcount = pairs.count.data();
+  const PeriodicBox& box = grid_.box();
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     int k = cand_offset[i];
@@ -133,23 +136,19 @@ void NeighbourList::BuildPairs(const State& s, const CubicSpline2D& kernel, Pair
     const int last = cand_offset[i + 1];
     for (int c = cand_offset[i]; c < last; ++c) {
       const int j = cand[c];
-      const Vec2 d = kPeriodic ? grid_.Separation(xi, pos[j]) : Vec2(xi - pos[j]);
+      const Vec2 d = kPeriodic ? box.Separation(xi, pos[j]) : Vec2(xi - pos[j]);
       const double r2 = d.squaredNorm();
       // Written whatever r is, and kept by moving on: a third of the candidates lie beyond the
       // support, in no order a branch predictor could follow.
       pj[k] = j;
       pw[k] = r2;
-      pxij[k] = d;
       k += r2 < support2;
     }
     const int first = cand_offset[i], count = k - first;
     pcount[i] = count;
-    // The kernel in a second, branch-free loop over the kept pairs, which the compiler
-    // vectorises: sqrt and division, two to an instruction, are most of the neighbour stage.
-    thread_local std::vector<double> f;
-    f.resize(count);
-    kernel.WAndGradFactors(count, pw + first, pw + first, f.data());
-    for (int m = 0; m < count; ++m) pgrad[first + m] = f[m] * pxij[first + m];
+    // The kernel in a second, branch-free loop over the kept pairs, four at a time: sqrt and
+    // division are most of the neighbour stage.
+    kernel.WAndGradFactors(count, pw + first, pw + first, pf + first);
   }
 }
 
@@ -173,10 +172,10 @@ bool NeighbourList::Update(const State& s, const CubicSpline2D& kernel, PairList
     pairs.count.resize(n);
     pairs.j.resize(total);
     pairs.w.resize(total);
-    pairs.grad.resize(total);
-    pairs.xij.resize(total);
+    pairs.f.resize(total);
+    pairs.box = grid_.box();
   }
-  if (grid_.periodic_[0] || grid_.periodic_[1])
+  if (grid_.box().any())
     BuildPairs<true>(s, kernel, pairs);
   else
     BuildPairs<false>(s, kernel, pairs);

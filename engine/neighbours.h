@@ -19,15 +19,46 @@
 
 namespace droplab {
 
+// Separations across the periodic axes of the domain.
+class PeriodicBox {
+ public:
+  PeriodicBox() = default;
+  explicit PeriodicBox(const Params& params);
+  bool any() const { return periodic_[0] || periodic_[1]; }
+  bool periodic(int axis) const { return periodic_[axis]; }
+
+  // a - b, nearest periodic image. Nearly all pairs are nearer than a quarter period, where the
+  // image is the pair itself (the round below gives 0 there, and no rounding of the quotient
+  // can make it 1/2): the division and the round, a libm call on this instruction set, are
+  // skipped. Inline: the pair loops call it for every candidate.
+  Vec2 Separation(const Vec2& a, const Vec2& b) const {
+    Vec2 d = a - b;
+    for (int axis = 0; axis < 2; ++axis) {
+      if (!periodic_[axis] || std::abs(d[axis]) < quarter_period_[axis]) continue;
+      d[axis] -= period_[axis] * std::round(d[axis] / period_[axis]);
+    }
+    return d;
+  }
+
+ private:
+  std::array<bool, 2> periodic_{false, false};
+  Vec2 period_ = Vec2::Zero(), quarter_period_ = Vec2::Zero();
+};
+
+// The pairs within 2h. Per pair only the neighbour, W and dW/dr / r are kept: x_ij is
+// box.Separation(x_i, x_j) (the same bits as when the list was made) and grad_i W_ij = f x_ij.
+// Twenty bytes a pair instead of forty-four, which every pass reads: at the paper's resolution
+// the pairs fill several megabytes, more than a core's cache.
 struct PairList {
   std::vector<int> offset;  // pairs of particle i are [offset[i], offset[i] + count[i])
   std::vector<int> count;
   std::vector<int> j;
-  std::vector<double> w;    // W_ij
-  std::vector<Vec2> grad;   // grad_i W_ij
-  std::vector<Vec2> xij;    // x_i - x_j, nearest periodic image
+  std::vector<double> w;  // W_ij
+  std::vector<double> f;  // dW/dr / r at r_ij
+  PeriodicBox box;
   int begin(int i) const { return offset[i]; }
   int end(int i) const { return offset[i] + count[i]; }
+  Vec2 xij(const State& s, int i, int k) const { return box.Separation(s.pos[i], s.pos[j[k]]); }
 };
 
 class CellGrid {
@@ -60,20 +91,10 @@ class CellGrid {
 
   // a - b, nearest periodic image. Inline with the cell lookups: the pair loops call them for
   // every candidate, and a call each cost 7 % of a wetting run.
-  // Nearly all pairs are nearer than a quarter period, where the image is the pair itself (the
-  // round below gives 0 there, and no rounding of the quotient can make it 1/2): the division
-  // and the round, a libm call on this instruction set, are skipped.
   double support() const { return support_; }
-  double cell_size() const { return std::min(cell_w_, cell_h_); }
-
-  Vec2 Separation(const Vec2& a, const Vec2& b) const {
-    Vec2 d = a - b;
-    for (int axis = 0; axis < 2; ++axis) {
-      if (!periodic_[axis] || std::abs(d[axis]) < quarter_period_[axis]) continue;
-      d[axis] -= period_[axis] * std::round(d[axis] / period_[axis]);
-    }
-    return d;
-  }
+  // a - b, nearest periodic image (PeriodicBox).
+  Vec2 Separation(const Vec2& a, const Vec2& b) const { return box_.Separation(a, b); }
+  const PeriodicBox& box() const { return box_; }
 
  private:
   int CellX(double x) const {
@@ -95,7 +116,8 @@ class CellGrid {
     return (c < 0 || c >= n) ? -1 : c;
   }
 
-  Vec2 origin_, period_, quarter_period_;
+  PeriodicBox box_;
+  Vec2 origin_;
   std::array<bool, 2> periodic_;
   double support_, support2_;
   int nx_, ny_;

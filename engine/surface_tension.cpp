@@ -29,8 +29,10 @@ void ColourNormals(const Params& p, const PairList& pairs, State& s) {
     for (int k = pairs.begin(i); k < pairs.end(i); ++k) {
       const int j = pairs.j[k];
       const double v = s.volume[j];
-      M.noalias() -= v * pairs.xij[k] * pairs.grad[k].transpose();
-      b += v * (s.cbar[j] - s.cbar[i]) * pairs.grad[k];
+      const Vec2 x = pairs.xij(s, i, k);
+      const Vec2 g = pairs.f[k] * x;
+      M.noalias() -= v * x * g.transpose();
+      b += v * (s.cbar[j] - s.cbar[i]) * g;
     }
     const Vec2 g = CspmGradient(M, b);
     const double mag = g.norm();
@@ -52,8 +54,10 @@ void Curvature(const PairList& pairs, bool from_walls, State& s) {
       const int j = pairs.j[k];
       if (!s.reliable[j] || (!from_walls && s.is_wall(j))) continue;
       const double v = s.volume[j];
-      M.noalias() -= v * pairs.xij[k] * pairs.grad[k].transpose();
-      B.noalias() += v * (s.unit_normal[j] - s.unit_normal[i]) * pairs.grad[k].transpose();
+      const Vec2 x = pairs.xij(s, i, k);
+      const Vec2 g = pairs.f[k] * x;
+      M.noalias() -= v * x * g.transpose();
+      B.noalias() += v * (s.unit_normal[j] - s.unit_normal[i]) * g.transpose();
     }
     s.curvature[i] = -CspmJacobian(M, B).trace();
   }

@@ -150,7 +150,7 @@ void ApplyContactAngle(const PairList& pairs, double turned_depth, double dx, bo
     for (int k = pairs.begin(i); k < pairs.end(i); ++k) {
       const int j = pairs.j[k];
       if (!s.is_wall(j)) continue;
-      const double r2 = pairs.xij[k].squaredNorm();
+      const double r2 = pairs.xij(s, i, k).squaredNorm();
       if (contact[i] < 0 || r2 < contact_r2[i]) {
         contact[i] = j;
         contact_r2[i] = r2;

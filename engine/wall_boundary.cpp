@@ -18,7 +18,7 @@ void ExtrapolateWalls(const Params& p, const PairList& pairs, State& s) {
       const double w = pairs.w[k];
       sum_w += w;
       sum_pw += s.pressure[j] * w;
-      sum_rx += s.rho[j] * w * pairs.xij[k];
+      sum_rx += s.rho[j] * w * pairs.xij(s, i, k);
       sum_v += s.vel[j] * w;
     }
     if (sum_w > 0) {

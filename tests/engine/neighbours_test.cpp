@@ -34,7 +34,7 @@ TEST(Neighbours, MatchBruteForceAcrossPeriodicEdgesAndAfterMoves) {
     for (int i = 0; i < s.size(); ++i)
       for (int q = pairs.begin(i); q < pairs.end(i); ++q) {
         found.insert({i, pairs.j[q]});
-        const double r = pairs.xij[q].norm();
+        const double r = pairs.xij(s, i, q).norm();
         EXPECT_DOUBLE_EQ(pairs.w[q], k.W(r));
       }
     EXPECT_EQ(found, BruteForce(s, list.grid(), k.support())) << "round " << round;
