@@ -5,7 +5,7 @@
 //    It is rebuilt only when some particle has moved more than skin / 2 since the last build,
 //    so no pair within 2h can be missing from the candidates in between.
 // 2. Every step, the pair list keeps the candidates within 2h, with the kernel value and
-//    gradient of each pair: the later passes read these instead of recomputing distances.
+//    dW/dr / r of each pair: the later passes read these instead of evaluating the kernel.
 // Each particle sums its own list in that order, so results depend neither on the number of
 // threads nor on when the candidates were last rebuilt.
 #include <algorithm>
