@@ -15,9 +15,15 @@ namespace {
 constexpr double kStateBytes =
     6 * sizeof(Vec2) + 8 * sizeof(double) + sizeof(int) + sizeof(std::uint8_t);
 constexpr double kWallBytes = 2 * sizeof(Vec2) + 2 * sizeof(double) + sizeof(int);
-// One pair of the per-step pair list (j, W, grad W, x_ij) and one candidate index.
-constexpr double kPairBytes = sizeof(int) + sizeof(double) + 2 * sizeof(Vec2);
+// One slot of the per-step pair list (j, W, dW/dr / r), which has a slot for every candidate,
+// and the candidate index itself.
+constexpr double kPairBytes = sizeof(int) + 2 * sizeof(double);
 constexpr double kCandidateBytes = sizeof(int);
+// Per particle and phase, what it brings to the momentum sum (MomentumSide).
+constexpr double kMomentumSideBytes = 4 * sizeof(double);
+// Per wall particle, its two reading points, their offsets and the fluid candidates near them
+// (WallReadings; at most all the candidates of a particle each).
+constexpr double kReadingBytes = 2 * (sizeof(Vec2) + sizeof(int));
 // Per particle in the neighbour search: pair offsets and counts, the candidates' offsets, the
 // positions at the last rebuild, the cell of each particle and the cell lists.
 constexpr double kSearchBytes = 4 * sizeof(int) + sizeof(Vec2) + sizeof(int);
@@ -35,13 +41,12 @@ CaseEstimate EstimateCase(const Params& p) {
   const bool end_on_an_output =
       std::abs(p.t_end - outputs * p.output_interval) < 1e-9 * p.output_interval;
   e.rows = 1 + outputs + (end_on_an_output ? 0 : 1);
-  // Neighbours within 2h (the pairs) and within 2h plus the half-h skin (the candidates), on
-  // the initial lattice.
-  const double pairs = std::numbers::pi * std::pow(2 * p.h_over_dx, 2);
+  // Neighbours within 2h plus the half-h skin (the candidates), on the initial lattice.
   const double candidates = std::numbers::pi * std::pow(2.5 * p.h_over_dx, 2);
-  const double per_particle =
-      kStateBytes + pairs * kPairBytes + candidates * kCandidateBytes + kSearchBytes;
-  e.bytes = (e.fluid_sites + e.wall) * per_particle + e.wall * kWallBytes;
+  const double per_particle = kStateBytes + candidates * (kPairBytes + kCandidateBytes) +
+                              kSearchBytes + p.phases.size() * kMomentumSideBytes;
+  const double per_wall = kWallBytes + kReadingBytes + 2 * candidates * kCandidateBytes;
+  e.bytes = (e.fluid_sites + e.wall) * per_particle + e.wall * per_wall;
   return e;
 }
 
