@@ -57,14 +57,24 @@ fi
 if want speed; then
 {
   echo "Measured on $machine, $(date -u +%Y-%m-%d), by \`scripts/update-tables.sh\`"
-  echo "(\`build/bench/droplab_bench\`: the wetting case, all physics on, 2 s of steps per row)."
+  echo "(\`build/bench/droplab_bench\`: the wetting case, all physics on, 2 s of steps per row,"
+  echo "three times; the fastest of the three, as the speed of this machine drifts)."
   echo
   echo "| particles | threads | ms per step | particle-steps/s |"
   echo "| --- | --- | --- | --- |"
-  build/bench/droplab_bench --benchmark_format=csv 2>/dev/null |
-    awk -F, 'NR > 1 && $1 ~ /WettingStep/ {
+  build/bench/droplab_bench --benchmark_format=csv --benchmark_repetitions=3 2>/dev/null |
+    awk -F, 'NR > 1 && $1 ~ /WettingStep/ && $1 !~ /_(mean|median|stddev|cv)"?$/ {
       # columns: name,iterations,real_time,cpu_time,time_unit,bytes,items,label,error_occurred,error_message,particle_steps_per_second,particles,threads
-      printf "| %d | %d | %.2f | %.3g |\n", $12, $13, $3, $11 }'
+      key = $12 " " $13
+      if (!(key in best)) order[++n] = key
+      if (!(key in best) || $3 < best[key]) { best[key] = $3; rate[key] = $11 }
+    }
+    END {
+      for (k = 1; k <= n; ++k) {
+        split(order[k], f, " ")
+        printf "| %d | %d | %.2f | %.3g |\n", f[1], f[2], best[order[k]], rate[order[k]]
+      }
+    }'
 } | replace README.md speed
 fi
 
