@@ -68,10 +68,18 @@ std::optional<ColourFit> FitColour(const State& s, const CellGrid& grid,
 
 std::optional<ColourFit> FitColourAmong(const State& s, const CellGrid& grid,
                                         const CubicSpline2D& kernel, double h, const Vec2& p,
-                                        const int* candidates, int count) {
+                                        const int* candidates, int count,
+                                        const std::vector<std::uint8_t>* nonzero_cells) {
+  const double support2 = grid.support() * grid.support();
+  if (nonzero_cells && !grid.AnyMarkedNear(*nonzero_cells, p)) {
+    const bool any = std::any_of(candidates, candidates + count, [&](int j) {
+      return grid.Separation(p, s.pos[j]).squaredNorm() < support2;
+    });
+    if (!any) return std::nullopt;
+    return ColourFit{};
+  }
   thread_local std::vector<Near> near;
   near.clear();
-  const double support2 = grid.support() * grid.support();
   for (int c = 0; c < count; ++c) {
     const int j = candidates[c];
     const Vec2 d = grid.Separation(p, s.pos[j]);

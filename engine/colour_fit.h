@@ -36,6 +36,7 @@ std::optional<ColourFit> FitColour(const State& state, const CellGrid& grid,
 // between steps does (wall_adhesion.h). The result is FitColour's to the bit.
 std::optional<ColourFit> FitColourAmong(const State& state, const CellGrid& grid,
                                         const CubicSpline2D& kernel, double h, const Vec2& p,
-                                        const int* candidates, int count);
+                                        const int* candidates, int count,
+                                        const std::vector<std::uint8_t>* nonzero_cells = nullptr);
 
 }  // namespace droplab

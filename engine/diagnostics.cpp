@@ -78,12 +78,13 @@ double Diagnostics::Get(const std::string& name) const {
   return kNaN;
 }
 
-double SampleColour(const Solver& solver, const Vec2& p) {
+double SampleColour(const Solver& solver, const Vec2& p,
+                    const std::vector<std::uint8_t>* nonzero_cells) {
   // On an exact arc a weighted mean read the tank's wall rise 6 % low at 30 degrees and 5 % at
   // 60, and the 120 degree cap's contact length 3 % long; the fit has no such bias
   // (tests/engine/diagnostics_test.cpp).
-  const std::optional<ColourFit> fit =
-      FitColour(solver.state(), solver.grid(), solver.kernel(), solver.params().h(), p);
+  const std::optional<ColourFit> fit = FitColour(solver.state(), solver.grid(), solver.kernel(),
+                                                 solver.params().h(), p, nonzero_cells);
   return fit ? fit->value : kNaN;
 }
 
@@ -100,11 +101,8 @@ std::vector<Vec2> InterfacePoints(const Solver& solver, const Vec2& lo, const Ve
       grid.MarkCells([&](int j) { return !s.is_wall(j) && s.cbar[j] != 0; });
 #pragma omp parallel for schedule(dynamic, 4)
   for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const std::optional<ColourFit> fit = FitColour(s, grid, solver.kernel(), solver.params().h(),
-                                                     lo + step * Vec2(i, j), &nonzero_cells);
-      c[j * nx + i] = fit ? fit->value : kNaN;
-    }
+    for (int i = 0; i < nx; ++i)
+      c[j * nx + i] = SampleColour(solver, lo + step * Vec2(i, j), &nonzero_cells);
   std::vector<Vec2> pts;
   const auto edge = [&](int a, int b, const Vec2& pa, const Vec2& pb) {
     const double ca = c[a], cb = c[b];

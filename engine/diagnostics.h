@@ -29,7 +29,10 @@ Diagnostics Measure(const Solver& solver);
 
 // cbar at p from a kernel-weighted linear fit to the fluid particles around it (exact for a linear
 // field, so unbiased next to a wall); NaN where no fluid is near.
-double SampleColour(const Solver& solver, const Vec2& p);
+// With `nonzero_cells` (CellGrid::MarkCells of the fluid particles with cbar != 0), points far
+// from the interface skip the fit (colour_fit.h).
+double SampleColour(const Solver& solver, const Vec2& p,
+                    const std::vector<std::uint8_t>* nonzero_cells = nullptr);
 
 // Points where the 0.5 level of cbar crosses the edges of a grid of spacing `step` over the box.
 std::vector<Vec2> InterfacePoints(const Solver& solver, const Vec2& lo, const Vec2& hi,

@@ -12,7 +12,7 @@ PeriodicBox::PeriodicBox(const Params& p)
       quarter_period_(0.25 * (p.domain_max - p.domain_min)) {}
 
 CellGrid::CellGrid(const Params& p, double support, double skin)
-    : box_(p), periodic_(p.periodic), support_(support), support2_(support * support) {
+    : box_(p), support_(support), support2_(support * support) {
   const double reach = support + skin;
   Vec2 lo = p.domain_min, hi = p.domain_max;
   const double margin = 4.0 * support;
@@ -20,11 +20,11 @@ CellGrid::CellGrid(const Params& p, double support, double skin)
     const WallSpec& w = p.walls[side];
     bound += sign * (w.present ? w.layers * p.dx : margin);
   };
-  if (!periodic_[0]) {
+  if (!box_.periodic(0)) {
     grow(kLeft, lo.x(), -1);
     grow(kRight, hi.x(), +1);
   }
-  if (!periodic_[1]) {
+  if (!box_.periodic(1)) {
     grow(kBottom, lo.y(), -1);
     grow(kTop, hi.y(), +1);
   }
@@ -33,8 +33,8 @@ CellGrid::CellGrid(const Params& p, double support, double skin)
   nx_ = std::max(1, static_cast<int>(std::floor(size.x() / reach)));
   ny_ = std::max(1, static_cast<int>(std::floor(size.y() / reach)));
   // Three distinct cells per periodic axis, or one neighbour cell would be visited twice.
-  assert(!periodic_[0] || nx_ >= 3);
-  assert(!periodic_[1] || ny_ >= 3);
+  assert(!box_.periodic(0) || nx_ >= 3);
+  assert(!box_.periodic(1) || ny_ >= 3);
   cell_w_ = size.x() / nx_;
   cell_h_ = size.y() / ny_;
 }
@@ -56,16 +56,7 @@ void CellGrid::Bin(const std::vector<Vec2>& pos) {
 }
 
 bool CellGrid::AnyMarkedNear(const std::vector<std::uint8_t>& marks, const Vec2& p) const {
-  const int cx = CellX(p.x()), cy = CellY(p.y());
-  for (int dy = -1; dy <= 1; ++dy) {
-    const int y = Wrap(cy + dy, ny_, periodic_[1]);
-    if (y < 0) continue;
-    for (int dxc = -1; dxc <= 1; ++dxc) {
-      const int x = Wrap(cx + dxc, nx_, periodic_[0]);
-      if (x >= 0 && marks[y * nx_ + x]) return true;
-    }
-  }
-  return false;
+  return VisitCellsNear(p, [&](int c) { return marks[c] != 0; });
 }
 
 int CellGrid::NearestFluid(const State& s, const Vec2& p) const {

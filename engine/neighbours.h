@@ -89,8 +89,6 @@ class CellGrid {
   // Whether a cell that a query within the support of p visits is marked.
   bool AnyMarkedNear(const std::vector<std::uint8_t>& marks, const Vec2& p) const;
 
-  // a - b, nearest periodic image. Inline with the cell lookups: the pair loops call them for
-  // every candidate, and a call each cost 7 % of a wetting run.
   double support() const { return support_; }
   // a - b, nearest periodic image (PeriodicBox).
   Vec2 Separation(const Vec2& a, const Vec2& b) const { return box_.Separation(a, b); }
@@ -99,14 +97,18 @@ class CellGrid {
  private:
   int CellX(double x) const {
     double t = (x - origin_.x()) / cell_w_;
-    if (periodic_[0]) t -= nx_ * std::floor(t / nx_);
+    if (box_.periodic(0)) t -= nx_ * std::floor(t / nx_);
     return std::clamp(static_cast<int>(std::floor(t)), 0, nx_ - 1);
   }
   int CellY(double y) const {
     double t = (y - origin_.y()) / cell_h_;
-    if (periodic_[1]) t -= ny_ * std::floor(t / ny_);
+    if (box_.periodic(1)) t -= ny_ * std::floor(t / ny_);
     return std::clamp(static_cast<int>(std::floor(t)), 0, ny_ - 1);
   }
+  // Calls f(c) for the cell of p and each cell next to it until f returns true; returns
+  // whether it did.
+  template <class F>
+  bool VisitCellsNear(const Vec2& p, F&& f) const;
   // Calls f(j, x_p - x_j, r^2) for the particles within `radius` of p until f returns true;
   // returns whether it did.
   template <class F>
@@ -118,7 +120,6 @@ class CellGrid {
 
   PeriodicBox box_;
   Vec2 origin_;
-  std::array<bool, 2> periodic_;
   double support_, support2_;
   int nx_, ny_;
   friend class NeighbourList;
@@ -148,26 +149,32 @@ bool CellGrid::AnyNear(const std::vector<Vec2>& pos, const Vec2& p, P&& pred) co
 }
 
 template <class F>
-bool CellGrid::VisitWithin(const std::vector<Vec2>& pos, const Vec2& p, double radius,
-                           F&& f) const {
-  const double radius2 = radius * radius;
+bool CellGrid::VisitCellsNear(const Vec2& p, F&& f) const {
   const int cx = CellX(p.x()), cy = CellY(p.y());
   for (int dy = -1; dy <= 1; ++dy) {
-    const int y = Wrap(cy + dy, ny_, periodic_[1]);
+    const int y = Wrap(cy + dy, ny_, box_.periodic(1));
     if (y < 0) continue;
     for (int dxc = -1; dxc <= 1; ++dxc) {
-      const int x = Wrap(cx + dxc, nx_, periodic_[0]);
-      if (x < 0) continue;
-      const int c = y * nx_ + x;
-      for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-        const int j = cell_items_[k];
-        const Vec2 d = Separation(p, pos[j]);
-        const double r2 = d.squaredNorm();
-        if (r2 < radius2 && f(j, d, r2)) return true;
-      }
+      const int x = Wrap(cx + dxc, nx_, box_.periodic(0));
+      if (x >= 0 && f(y * nx_ + x)) return true;
     }
   }
   return false;
+}
+
+template <class F>
+bool CellGrid::VisitWithin(const std::vector<Vec2>& pos, const Vec2& p, double radius,
+                           F&& f) const {
+  const double radius2 = radius * radius;
+  return VisitCellsNear(p, [&](int c) {
+    for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+      const int j = cell_items_[k];
+      const Vec2 d = Separation(p, pos[j]);
+      const double r2 = d.squaredNorm();
+      if (r2 < radius2 && f(j, d, r2)) return true;
+    }
+    return false;
+  });
 }
 
 template <class P>

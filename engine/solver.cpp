@@ -71,6 +71,7 @@ Solver::Solver(Params params, State initial, bool resume)
 void Solver::SetContactAngle(int side, double degrees) {
   params_.walls[side].contact_angle_deg = degrees;
   AssignWallAngles(params_, state_);
+  wall_readings_ = WallReadings{};  // the reading points move with the angle
 }
 
 void Solver::SetSurfaceTension(double sigma) { params_.sigma = sigma; }

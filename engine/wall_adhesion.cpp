@@ -30,15 +30,12 @@ std::pair<Vec2, Vec2> ReadingPoints(const Params& p, const State& s, int k) {
   return {probe + shift * t, probe - shift * t};
 }
 
-bool SamePoints(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
-  if (a.size() != b.size()) return false;
-  for (size_t q = 0; q < a.size(); ++q)
-    for (int c = 0; c < 2; ++c)
-      if (!(a[q][c] == b[q][c]) && !(std::isnan(a[q][c]) && std::isnan(b[q][c]))) return false;
-  return true;
-}
-
-void BuildReadings(const State& s, const NeighbourList& neighbours, WallReadings& r) {
+void BuildReadings(const Params& p, const State& s, const NeighbourList& neighbours,
+                   WallReadings& r) {
+  const int nw = s.n_wall();
+  r.points.resize(2 * nw);
+  for (int k = 0; k < nw; ++k)
+    std::tie(r.points[2 * k], r.points[2 * k + 1]) = ReadingPoints(p, s, k);
   const CellGrid& grid = neighbours.grid();
   const double reach = grid.support() + neighbours.skin();
   const int n_points = static_cast<int>(r.points.size());
@@ -66,12 +63,7 @@ void AssignWallColour(const Params& p, const CubicSpline2D& kernel, const Neighb
                       State& s, WallReadings& readings) {
   const CellGrid& grid = neighbours.grid();
   const int nw = s.n_wall();
-  std::vector<Vec2> points(2 * nw);
-  for (int k = 0; k < nw; ++k) std::tie(points[2 * k], points[2 * k + 1]) = ReadingPoints(p, s, k);
-  if (readings.built_at_rebuild != neighbours.rebuilds() || !SamePoints(points, readings.points)) {
-    readings.points = std::move(points);
-    BuildReadings(s, neighbours, readings);
-  }
+  if (readings.built_at_rebuild != neighbours.rebuilds()) BuildReadings(p, s, neighbours, readings);
   const auto colour_at = [&](const Vec2& x) {
     const int f = grid.NearestFluid(s, x);
     return f >= 0 ? s.colour[f] : -1.0;  // -1: no fluid there
@@ -86,19 +78,10 @@ void AssignWallColour(const Params& p, const CubicSpline2D& kernel, const Neighb
   // the fraction is 0 or 1, so a lone main-phase particle on the wall is not widened into it.
   const std::vector<std::uint8_t> nonzero_cells =
       grid.MarkCells([&](int j) { return !s.is_wall(j) && s.cbar[j] != 0; });
-  const double support2 = grid.support() * grid.support();
   const auto main_fraction_at = [&](int q) {
-    const Vec2& x = readings.points[q];
-    std::optional<ColourFit> fit;
-    const int* near = readings.fluid.data() + readings.offset[q];
-    const int count = readings.offset[q + 1] - readings.offset[q];
-    if (grid.AnyMarkedNear(nonzero_cells, x)) {
-      fit = FitColourAmong(s, grid, kernel, p.h(), x, near, count);
-    } else if (std::any_of(near, near + count, [&](int j) {
-                 return grid.Separation(x, s.pos[j]).squaredNorm() < support2;
-               })) {
-      fit = ColourFit{};  // every cbar near is 0, and so would the fit be (colour_fit.h)
-    }
+    const std::optional<ColourFit> fit = FitColourAmong(
+        s, grid, kernel, p.h(), readings.points[q], readings.fluid.data() + readings.offset[q],
+        readings.offset[q + 1] - readings.offset[q], &nonzero_cells);
     if (!fit) return -1.0;
     const double change_per_spacing = fit->gradient.norm() * p.dx;
     if (!fit->linear || change_per_spacing < 1e-3) return fit->value >= 0.5 ? 1.0 : 0.0;
@@ -121,12 +104,6 @@ void AssignWallColour(const Params& p, const CubicSpline2D& kernel, const Neighb
     }
     s.colour[s.n_fluid + k] = c >= 0 ? c : 0.0;
   }
-}
-
-void AssignWallColour(const Params& p, const CubicSpline2D& kernel, const NeighbourList& neighbours,
-                      State& s) {
-  WallReadings readings;
-  AssignWallColour(p, kernel, neighbours, s, readings);
 }
 
 Vec2 TurnToContactAngle(const Vec2& n, const Vec2& nw, double cos_t, double sin_t) {

@@ -38,10 +38,11 @@ namespace droplab {
 
 // The fluid particles near the points each wall particle reads its colour at (its probe shifted
 // both ways along the wall), kept between steps like the pair candidates: every fluid particle
-// within the support plus the neighbour skin, ascending. Rebuilt when the neighbour list
-// rebuilds its candidates or the points move (a new contact angle), so that a step's fits
-// filter a short list instead of searching the grid and sorting (the tank's walls read water
-// nearly everywhere, and their fits were 30 % of its step).
+// within the support plus the neighbour skin, ascending. Rebuilt, points and lists, when the
+// neighbour list rebuilds its candidates; whoever changes the walls' angles, which move the
+// points, clears it (Solver::SetContactAngle). A step's fits then filter a short list instead
+// of searching the grid and sorting (the tank's walls read water nearly everywhere, and their
+// fits were 30 % of its step).
 struct WallReadings {
   long long built_at_rebuild = -1;  // NeighbourList::rebuilds() when built
   std::vector<Vec2> points;         // 2 per wall particle; NaN where it reads straight ahead
@@ -50,9 +51,6 @@ struct WallReadings {
 
 void AssignWallColour(const Params& params, const CubicSpline2D& kernel,
                       const NeighbourList& neighbours, State& state, WallReadings& readings);
-// The same without lists kept between calls (tests).
-void AssignWallColour(const Params& params, const CubicSpline2D& kernel,
-                      const NeighbourList& neighbours, State& state);
 
 // Turns the normal n to the contact angle; returns n unchanged where n is parallel to nhat_w
 // (no in-wall direction to turn towards) or zero.

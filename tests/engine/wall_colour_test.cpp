@@ -33,7 +33,8 @@ void CheckContinuedLine(double theta_deg) {
   for (int i = 0; i < s.n_fluid; ++i) s.cbar[i] = 0.5 + distance(s.pos[i]) / (3 * dx);
   const Solver solver(p, std::move(s), /*resume=*/true);
   State walls = solver.state();
-  AssignWallColour(p, solver.kernel(), solver.neighbours(), walls);
+  WallReadings readings;
+  AssignWallColour(p, solver.kernel(), solver.neighbours(), walls, readings);
 
   int checked = 0, partial = 0;
   for (int k = 0; k < walls.n_wall(); ++k) {
