@@ -83,6 +83,7 @@ struct Params {
 
   double t_end = 0;
   double output_interval = 0;
+  double acoustic_cfl = 0.4;  // C in the acoustic step limit C h / (c0 + max|v|), time_step.h
   std::vector<FillRegion> fills;
   std::vector<ShearEvent> events;
 

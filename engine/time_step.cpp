@@ -33,7 +33,7 @@ StepLimits ComputeStepLimits(const Params& p, const State& s) {
                     ? 0.25 * std::sqrt(p.MinRestDensity() * h * h * h / (2 * std::numbers::pi * p.sigma))
                     : kInf;
   l.viscous = nu_max > 0 ? 0.125 * h * h / nu_max : kInf;
-  l.acoustic = 0.25 * h / (p.sound_speed + v_max);
+  l.acoustic = p.acoustic_cfl * h / (p.sound_speed + v_max);
   return l;
 }
 

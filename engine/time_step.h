@@ -3,7 +3,10 @@
 //   force      0.25 sqrt(h / max|a|)
 //   capillary  0.25 sqrt(rho_min h^3 / (2 pi sigma))       (Brackbill 1992)
 //   viscous    0.125 h^2 / nu_max                          (Morris 1997)
-//   acoustic   0.25 h / (c0 + max|v|)
+//   acoustic   C h / (c0 + max|v|), C = Params::acoustic_cfl (0.4 unless the case sets it)
+// The leap-frog is stable for the linear acoustic waves of this discretisation up to
+// C = 1.86 (the SPH gradient of the cubic spline at h = 1.5 dx reaches a wavenumber of only
+// 0.72 / dx); the README's "Where the method differs" gives the measurements behind 0.4.
 #include "params.h"
 #include "state.h"
 

@@ -252,6 +252,11 @@ std::vector<Key> MakeKeys() {
   add(NumberKey("time.output_interval", "s", N::kRequired, Positive(),
                 "interval of the rows of series.csv",
                 [](Case& c, int) -> double& { return c.params.output_interval; }));
+  add(NumberKey("time.acoustic_cfl", "", N::kOptional, Closed(0.05, 1),
+                "C in the acoustic step limit C h / (c0 + max|v|); the leap-frog's linear limit "
+                "is 1.86, and above 0.4 the density error grows (README, \"Where the method "
+                "differs\")",
+                [](Case& c, int) -> double& { return c.params.acoustic_cfl; }));
 
   add(NumberKey("events[].time", "s", N::kRequired, AtLeast(0), "when the event happens",
                 [](Case& c, int e) -> double& { return c.params.events[e].time; }));

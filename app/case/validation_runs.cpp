@@ -39,7 +39,7 @@ const std::vector<ValidationRun>& ValidationRuns() {
                        "lid), drag 250/s against the 30-40 ms slosh, 60 ms, last fifth averaged"});
     }
     // The same at twice the paper's resolution (dx = 31.25 um, four times the particles, about
-    // four minutes each): how the near-wall error shrinks with dx. Not run by the tests.
+    // two minutes each): how the near-wall error shrinks with dx. Not run by the tests.
     for (size_t k = 0; k < 3; ++k) r.push_back(at_twice_resolution(r[k], "31.25e-6"));
     for (int a : {60, 90, 120}) {
       const std::string s = std::to_string(a);
@@ -53,7 +53,7 @@ const std::vector<ValidationRun>& ValidationRuns() {
                        "last quarter averaged"});
     }
     // The smallest drop for its contact length (12 spacings in radius), at twice the paper's
-    // resolution: about three minutes. Not run by the tests.
+    // resolution: about a minute and a half. Not run by the tests.
     r.push_back(at_twice_resolution(FindIn(r, "wetting_120"), "2.5e-6"));
     // The paper's own wall rules (METHOD.md section 3 as written: the wall copies the colour in
     // front of it, every contact-line particle within 2h is turned, the wall particles' normals

@@ -19,11 +19,12 @@ TEST(Check, PrintsWhatTheRunWouldBe) {
   const test::Captured r = Check({test::CasePath("wetting")});
   ASSERT_EQ(r.code, 0) << r.err;
   // METHOD.md section 5: 5100 fluid particles (448 of them oil) and 1620 wall particles;
-  // h = 1.5 dx; the acoustic limit 0.25 h / c0 = 0.25 * 7.5e-6 / 20 s sets the first step.
+  // h = 1.5 dx; the acoustic limit 0.4 h / c0 = 0.4 * 7.5e-6 / 20 s sets the first step, and
+  // 0.6 ms of it are 4000 steps.
   for (const char* piece :
        {"particles: water 4652, oil 448, wall 1620 (6720 in all)", "h: 7.5e-06 m (1.5 dx)",
-        "sound speed c0: 20 m/s", "first time step: 9.375e-08 s, set by the acoustic limit",
-        "steps to time.end = 0.0006 s: about 6400", "output rows: 121 (every 5e-06 s)",
+        "sound speed c0: 20 m/s", "first time step: 1.5e-07 s, set by the acoustic limit",
+        "steps to time.end = 0.0006 s: about 4000", "output rows: 121 (every 5e-06 s)",
         "memory: about"})
     EXPECT_NE(r.out.find(piece), std::string::npos) << "'" << piece << "' not in:\n" << r.out;
   EXPECT_EQ(r.out.find("run time"), std::string::npos);

@@ -14,11 +14,12 @@
 namespace droplab {
 namespace {
 
-// Errors measured on 2026-12-16 (the README's accuracy table), relative to the reference.
+// Errors measured on 2026-12-17 (the README's accuracy table, acoustic step 0.4 h / (c0 + v)),
+// relative to the reference.
 const std::map<std::string, std::vector<test::Pinned>> kMeasured = {
-    {"tank_30", {{"rise_left", -0.0029}, {"rise_right", -0.0022}, {"level_centre", +0.0103}}},
-    {"tank_60", {{"rise_left", -0.0175}, {"rise_right", -0.0173}, {"level_centre", +0.0177}}},
-    {"tank_120", {{"rise_left", +0.0036}, {"rise_right", +0.0058}, {"level_centre", -0.0131}}},
+    {"tank_30", {{"rise_left", +0.0075}, {"rise_right", +0.0074}, {"level_centre", +0.0082}}},
+    {"tank_60", {{"rise_left", -0.0204}, {"rise_right", -0.0212}, {"level_centre", +0.0139}}},
+    {"tank_120", {{"rise_left", +0.0064}, {"rise_right", +0.0048}, {"level_centre", -0.0145}}},
 };
 
 class Tank : public ::testing::TestWithParam<const char*> {};

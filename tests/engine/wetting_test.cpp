@@ -13,25 +13,25 @@
 namespace droplab {
 namespace {
 
-// Errors measured on 2026-12-16 (the README's accuracy table): lengths relative to the
-// reference, angles in degrees above the contact angle. The angles' bias of 0.6 to 1.8 degrees
-// is most of the contact lengths' error (README, Accuracy).
+// Errors measured on 2026-12-17 (the README's accuracy table, acoustic step 0.4 h / (c0 + v)):
+// lengths relative to the reference, angles in degrees above the contact angle. The angles' bias
+// of 0.7 to 1.9 degrees is most of the contact lengths' error (README, Accuracy).
 const std::map<std::string, std::vector<test::Pinned>> kMeasured = {
     {"wetting_60",
-     {{"contact_length", -0.0075},
-      {"height", +0.0037},
-      {"angle_left", 0.598},
-      {"angle_right", 0.595}}},
+     {{"contact_length", -0.0090},
+      {"height", +0.0062},
+      {"angle_left", 0.723},
+      {"angle_right", 0.724}}},
     {"wetting_90",
-     {{"contact_length", -0.0233},
-      {"height", +0.0111},
-      {"angle_left", 1.834},
+     {{"contact_length", -0.0251},
+      {"height", +0.0129},
+      {"angle_left", 1.873},
       {"angle_right", 1.849}}},
     {"wetting_120",
-     {{"contact_length", -0.0080},
-      {"height", +0.0035},
-      {"angle_left", 1.451},
-      {"angle_right", 1.453}}},
+     {{"contact_length", -0.0075},
+      {"height", +0.0031},
+      {"angle_left", 1.484},
+      {"angle_right", 1.484}}},
 };
 
 class Wetting : public ::testing::TestWithParam<const char*> {};
