@@ -106,6 +106,38 @@ void NeighbourList::Rebuild(const State& s) {
   ++rebuilds_;
 }
 
+void NeighbourList::BuildWallTails(const State& s, const CubicSpline2D& kernel) {
+  const int nf = s.n_fluid, nw = s.n_wall();
+  const double support2 = support_ * support_;
+  wall_cand_begin_.resize(nw);
+  tail_offset_.assign(nw + 1, 0);
+  for (int w = 0; w < nw; ++w) {
+    const int* first = cand_.data() + cand_offset_[nf + w];
+    const int* last = cand_.data() + cand_offset_[nf + w + 1];
+    wall_cand_begin_[w] = static_cast<int>(std::lower_bound(first, last, nf) - cand_.data());
+    int kept = 0;
+    for (const int* c = cand_.data() + wall_cand_begin_[w]; c < last; ++c)
+      kept += grid_.Separation(s.pos[nf + w], s.pos[*c]).squaredNorm() < support2;
+    tail_offset_[w + 1] = tail_offset_[w] + kept;
+  }
+  tail_j_.resize(tail_offset_[nw]);
+  tail_w_.resize(tail_offset_[nw]);
+  tail_f_.resize(tail_offset_[nw]);
+  for (int w = 0; w < nw; ++w) {
+    int k = tail_offset_[w];
+    for (int c = wall_cand_begin_[w]; c < cand_offset_[nf + w + 1]; ++c) {
+      const double r2 = grid_.Separation(s.pos[nf + w], s.pos[cand_[c]]).squaredNorm();
+      if (r2 < support2) {
+        tail_j_[k] = cand_[c];
+        tail_w_[k++] = r2;
+      }
+    }
+    const int first = tail_offset_[w], count = k - first;
+    kernel.WAndGradFactors(count, tail_w_.data() + first, tail_w_.data() + first,
+                           tail_f_.data() + first);
+  }
+}
+
 // Raw pointers, so that the compiler need not reload the vectors' data after every store, and no
 // periodic test where no axis is periodic.
 template <bool kPeriodic>
@@ -120,11 +152,12 @@ void NeighbourList::BuildPairs(const State& s, const CubicSpline2D& kernel, Pair
   double* pf = pairs.f.data();
   int* pcount = pairs.count.data();
   const PeriodicBox& box = grid_.box();
+  const int nf = s.n_fluid;
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     int k = cand_offset[i];
     const Vec2 xi = pos[i];
-    const int last = cand_offset[i + 1];
+    const int last = i < nf ? cand_offset[i + 1] : wall_cand_begin_[i - nf];
     for (int c = cand_offset[i]; c < last; ++c) {
       const int j = cand[c];
       const Vec2 d = kPeriodic ? box.Separation(xi, pos[j]) : Vec2(xi - pos[j]);
@@ -136,10 +169,17 @@ void NeighbourList::BuildPairs(const State& s, const CubicSpline2D& kernel, Pair
       k += r2 < support2;
     }
     const int first = cand_offset[i], count = k - first;
-    pcount[i] = count;
     // The kernel in a second, branch-free loop over the kept pairs, four at a time: sqrt and
     // division are most of the neighbour stage.
     kernel.WAndGradFactors(count, pw + first, pw + first, pf + first);
+    if (i >= nf) {
+      const int t0 = tail_offset_[i - nf], t1 = tail_offset_[i - nf + 1];
+      std::copy(tail_j_.data() + t0, tail_j_.data() + t1, pj + k);
+      std::copy(tail_w_.data() + t0, tail_w_.data() + t1, pw + k);
+      std::copy(tail_f_.data() + t0, tail_f_.data() + t1, pf + k);
+      k += t1 - t0;
+    }
+    pcount[i] = k - first;
   }
 }
 
@@ -153,7 +193,10 @@ bool NeighbourList::Update(const State& s, const CubicSpline2D& kernel, PairList
       moved2 = std::max(moved2, grid_.Separation(s.pos[i], built_at_[i]).squaredNorm());
     stale = moved2 > limit2;
   }
-  if (stale) Rebuild(s);
+  if (stale) {
+    Rebuild(s);
+    BuildWallTails(s, kernel);
+  }
 
   const int n = s.size();
   if (stale || pairs.offset.size() != static_cast<size_t>(n)) {

@@ -6,6 +6,8 @@
 //    so no pair within 2h can be missing from the candidates in between.
 // 2. Every step, the pair list keeps the candidates within 2h, with the kernel value and
 //    dW/dr / r of each pair: the later passes read these instead of evaluating the kernel.
+//    Wall particles never move, so the pairs between two of them are made when the candidates
+//    are and copied in every step.
 // Each particle sums its own list in that order, so results depend neither on the number of
 // threads nor on when the candidates were last rebuilt.
 #include <algorithm>
@@ -199,12 +201,17 @@ class NeighbourList {
 
  private:
   void Rebuild(const State& state);
+  void BuildWallTails(const State& state, const CubicSpline2D& kernel);
   template <bool kPeriodic>
   void BuildPairs(const State& state, const CubicSpline2D& kernel, PairList& pairs) const;
 
   CellGrid grid_;
   double support_, skin_;
   std::vector<int> cand_offset_, cand_;
+  // Per wall particle (i - n_fluid): where its wall candidates start (indices above every fluid
+  // particle's, so they end an ascending list), and its pairs with other walls, j, W, dW/dr / r.
+  std::vector<int> wall_cand_begin_, tail_offset_, tail_j_;
+  std::vector<double> tail_w_, tail_f_;
   std::vector<Vec2> built_at_;
   long long rebuilds_ = 0;
 };
