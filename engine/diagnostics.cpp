@@ -70,6 +70,37 @@ double AngleWithBottom(const Circle& c, double y_wall) {
   return std::acos(arg) * 180.0 / std::numbers::pi;
 }
 
+// Periodic boxes: positions are taken relative to one main-phase particle, so a drop that drifts
+// across an edge keeps its shape.
+std::vector<double> FreeDrop(const Solver& solver) {
+  const Params& p = solver.params();
+  const State& s = solver.state();
+  const CellGrid& grid = solver.grid();
+  int origin = -1, n_main = 0;
+  Vec2 sum = Vec2::Zero();
+  for (int i = 0; i < s.n_fluid; ++i) {
+    if (s.phase[i] != p.main_phase) continue;
+    if (origin < 0) origin = i;
+    sum += grid.Separation(s.pos[i], s.pos[origin]);
+    ++n_main;
+  }
+  if (n_main == 0) return {kNaN, kNaN, kNaN, kNaN, kNaN};
+  const Vec2 centre = s.pos[origin] + sum / n_main;
+  const double R = std::sqrt(n_main * p.dx * p.dx / std::numbers::pi);
+  double p_in = 0, p_out = 0, ixx = 0, iyy = 0, speed = 0;
+  int n_in = 0, n_out = 0;
+  for (int i = 0; i < s.n_fluid; ++i) {
+    const Vec2 d = grid.Separation(s.pos[i], centre);
+    const double r = d.norm();
+    if (r < 0.5 * R) p_in += s.pressure[i], ++n_in;
+    if (r > R + 2 * p.h()) p_out += s.pressure[i], ++n_out;
+    if (s.phase[i] == p.main_phase) ixx += d.x() * d.x(), iyy += d.y() * d.y();
+    speed += s.vel[i].norm();
+  }
+  const double jump = n_in && n_out ? p_in / n_in - p_out / n_out : kNaN;
+  return {jump, (ixx - iyy) / (ixx + iyy), centre.x(), centre.y(), speed / s.n_fluid};
+}
+
 }  // namespace
 
 double Diagnostics::Get(const std::string& name) const {
@@ -148,8 +179,19 @@ std::vector<std::string> DiagnosticNames(const Params& p) {
     names = {"rise_left", "rise_right", "level_centre"};
   if (p.diagnostics == DiagnosticsKind::kDrop)
     names = {"contact_length", "angle_left", "angle_right", "height", "centroid_x", "centroid_y"};
+  if (p.diagnostics == DiagnosticsKind::kFreeDrop)
+    names = {"pressure_jump", "deformation", "centroid_x", "centroid_y", "mean_speed"};
   for (const char* n : {"kinetic_energy", "max_speed", "max_density_error"}) names.push_back(n);
   return names;
+}
+
+DiagnosticUnit UnitOf(const std::string& name) {
+  if (name.rfind("angle", 0) == 0) return {"deg", 1.0};
+  if (name == "pressure_jump") return {"Pa", 1.0};
+  if (name == "deformation" || name == "max_density_error") return {"", 1.0};
+  if (name == "mean_speed" || name == "max_speed") return {"m/s", 1.0};
+  if (name == "kinetic_energy") return {"J/m", 1.0};
+  return {"mm", 1e3};
 }
 
 Diagnostics Measure(const Solver& solver) {
@@ -197,6 +239,8 @@ Diagnostics Measure(const Solver& solver) {
                 centroid.x(),
                 centroid.y()};
   }
+
+  if (p.diagnostics == DiagnosticsKind::kFreeDrop) d.values = FreeDrop(solver);
 
   double ke = 0, v_max = 0, err_max = 0;
   for (int i = 0; i < s.n_fluid; ++i) {

@@ -9,6 +9,13 @@
 //   two fluid layers, extrapolated to the wall the same way; angle_left, angle_right from circles
 //   fitted to the interface points more than 2h above the wall on each side of the centroid;
 //   height of the highest interface point; centroid_x, centroid_y of the main phase.
+// Free drop (main phase away from every wall, METHOD.md section 6's Laplace case): pressure_jump,
+//   the mean pressure of the fluid within R / 2 of the main phase's centroid less the mean beyond
+//   R + 2h (R = sqrt(N_main dx^2 / pi), the radius of the drop's area); deformation,
+//   (I_xx - I_yy) / (I_xx + I_yy) of the main phase's second moments about the centroid (0 for a
+//   disc, (a^2 - b^2) / (a^2 + b^2) for an ellipse with semi-axes a along x and b along y, so
+//   its sign follows an n = 2 oscillation); centroid_x, centroid_y; mean_speed of the fluid
+//   (with max_speed, the spurious currents).
 // Every case: kinetic_energy (J per metre of depth), max_speed, max_density_error.
 // A quantity that cannot be measured (no interface crossing found) is NaN.
 #include <string>
@@ -25,6 +32,14 @@ struct Diagnostics {
 };
 
 std::vector<std::string> DiagnosticNames(const Params& params);
+
+// How tables and panels show a diagnostic: lengths in mm, angles in degrees (the units of the
+// paper and METHOD.md), pressures in Pa, speeds in m/s, ratios bare. Shown value = value * scale.
+struct DiagnosticUnit {
+  const char* unit;
+  double scale;
+};
+DiagnosticUnit UnitOf(const std::string& name);
 Diagnostics Measure(const Solver& solver);
 
 // cbar at p from a kernel-weighted linear fit to the fluid particles around it (exact for a linear

@@ -49,7 +49,7 @@ struct ShearEvent {
 // How wall particles get their colour (wall_adhesion.h).
 enum class WallColourRule { kAlongNormal, kAlongContactAngle };
 
-enum class DiagnosticsKind { kNone, kMeniscus, kDrop };
+enum class DiagnosticsKind { kNone, kMeniscus, kDrop, kFreeDrop };
 
 struct Params {
   Vec2 domain_min = Vec2::Zero(), domain_max = Vec2::Zero();  // the fluid box, walls outside it

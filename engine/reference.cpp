@@ -32,6 +32,11 @@ Diagnostics ReferenceAnswers(const Params& p, int n_main) {
     d.names = {"contact_length", "angle_left", "angle_right", "height"};
     d.values = {2 * R * std::sin(th), deg, deg, R * (1 - std::cos(th))};
   }
+  if (p.diagnostics == DiagnosticsKind::kFreeDrop) {
+    const double R = std::sqrt(n_main * p.dx * p.dx / kPi);
+    d.names = {"pressure_jump", "deformation"};
+    d.values = {p.sigma / R, 0.0};
+  }
   return d;
 }
 

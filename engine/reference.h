@@ -6,6 +6,8 @@
 // sign(cos theta) R (1 - sin theta).
 // Drop on the bottom wall with area A = N_main dx^2: A = R^2 (theta - sin theta cos theta),
 // contact_length = 2 R sin theta, height = R (1 - cos theta), both angles theta.
+// Free drop of area A = N_main dx^2 = pi R^2: pressure_jump = sigma / R (2D Laplace), deformation
+// 0 at rest.
 #include "diagnostics.h"
 
 namespace droplab {

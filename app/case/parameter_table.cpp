@@ -311,9 +311,11 @@ std::vector<Key> MakeKeys() {
                 [](Case& c, int) -> double& { return c.params.h_over_dx; }));
 
   add(ChoiceKey<DiagnosticsKind>(
-      "diagnostics.kind", N::kOptional, {"none", "meniscus", "drop"},
+      "diagnostics.kind", N::kOptional, {"none", "meniscus", "drop", "free_drop"},
       "\"meniscus\" (tank: rise_left, rise_right, level_centre), \"drop\" (drop on the bottom "
-      "wall: contact_length, angle_left, angle_right, height, centroid_x, centroid_y) or \"none\"",
+      "wall: contact_length, angle_left, angle_right, height, centroid_x, centroid_y), "
+      "\"free_drop\" (drop away from walls: pressure_jump, deformation, centroid_x, centroid_y, "
+      "mean_speed) or \"none\"",
       [](Case& c, int) -> DiagnosticsKind& { return c.params.diagnostics; }));
   add(WithDefault(NumberKey("diagnostics.level", "m", N::kOptional, {},
                             "initial interface height the meniscus columns are measured from",

@@ -55,6 +55,37 @@ const std::vector<ValidationRun>& ValidationRuns() {
     // The smallest drop for its contact length (12 spacings in radius), at twice the paper's
     // resolution: about a minute and a half. Not run by the tests.
     r.push_back(at_twice_resolution(FindIn(r, "wetting_120"), "2.5e-6"));
+    // Free drops (cases/free_drop.toml) 8, 12 and 24 spacings in radius at the paper's dx, in a
+    // periodic box five radii wide, held by a drag of 2e4 / s (the acoustic ringing of the start
+    // is gone by 0.05 ms): the Laplace jump sigma / R. The 12-spacing drop also at half and a
+    // quarter of dx, 24 and 48 spacings: how the jump converges.
+    const struct {
+      int spacings;
+      const char *box, *centre, *radius;
+    } drops[] = {{8, "0.2e-3", "0.1e-3", "0.04e-3"},
+                 {12, "0.3e-3", "0.15e-3", "0.06e-3"},
+                 {24, "0.6e-3", "0.3e-3", "0.12e-3"}};
+    for (const auto& d : drops) {
+      const std::string box = d.box, centre = d.centre;
+      r.push_back({"laplace_" + std::to_string(d.spacings),
+                   "free_drop",
+                   {"domain.x_max=" + box, "domain.y_max=" + box, "fill.0.x_max=" + box,
+                    "fill.0.y_max=" + box, "fill.1.centre_x=" + centre,
+                    "fill.1.centre_y=" + centre, std::string("fill.1.radius=") + d.radius,
+                    "damping.rate=1e5", "time.end=0.1e-3", "diagnostics.equilibrium_fraction=0.25"},
+                   {"pressure_jump"},
+                   "free drop " + std::to_string(d.spacings) +
+                       " spacings in radius, box 5 radii, drag 1e5/s, 0.1 ms, last quarter "
+                       "averaged"});
+    }
+    for (const auto& [dx, name] : {std::pair{"2.5e-6", "laplace_12_half_dx"},
+                                   std::pair{"1.25e-6", "laplace_12_quarter_dx"}}) {
+      ValidationRun run = FindIn(r, "laplace_12");
+      run.name = name;
+      run.overrides.push_back(std::string("particles.dx=") + dx);
+      run.why += std::string("; dx = ") + dx + " m";
+      r.push_back(run);
+    }
     // The paper's own wall rules (METHOD.md section 3 as written: the wall copies the colour in
     // front of it, every contact-line particle within 2h is turned, the wall particles' normals
     // take part in the curvature), to show what the defaults change. Not run by the tests.

@@ -44,9 +44,7 @@ int Validate(const ValidateOptions& o) {
     char row[256];
     for (const std::string& q : run->compared) {
       const double m = s.equilibrium.mean.Get(q), ref = s.reference.Get(q);
-      const bool angle = q.rfind("angle", 0) == 0;
-      const double scale = angle ? 1.0 : 1e3;  // lengths in mm
-      const char* unit = angle ? "deg" : "mm";
+      const DiagnosticUnit unit = UnitOf(q);
       // A level that left the field of view (water at the lid) must not pass unseen.
       const double undefined = s.equilibrium.undefined.Get(q);
       char note[64] = "";
@@ -54,7 +52,7 @@ int Validate(const ValidateOptions& o) {
         std::snprintf(note, sizeof note, " (undefined in %.0f of %d rows)", undefined,
                       s.equilibrium.rows);
       std::snprintf(row, sizeof row, "| %s | %s (%s) | %.4g%s | %.4g | %+.1f %% |\n",
-                    run->name.c_str(), q.c_str(), unit, m * scale, note, ref * scale,
+                    run->name.c_str(), q.c_str(), unit.unit, m * unit.scale, note, ref * unit.scale,
                     100 * (m - ref) / std::abs(ref));
       accuracy += row;
     }

@@ -7,10 +7,8 @@
 namespace droplab {
 namespace {
 
-// Lengths are shown in mm, angles in degrees: the units the paper and METHOD.md use.
-bool IsAngle(const std::string& name) { return name.rfind("angle", 0) == 0; }
-double Shown(const std::string& name, double v) { return IsAngle(name) ? v : v * 1e3; }
-const char* Unit(const std::string& name) { return IsAngle(name) ? "deg" : "mm"; }
+double Shown(const std::string& name, double v) { return v * UnitOf(name).scale; }
+const char* Unit(const std::string& name) { return UnitOf(name).unit; }
 
 constexpr size_t kMaxSamples = 1024;
 

@@ -84,5 +84,39 @@ TEST(Measure, ReadsTheContactLengthOfACapAt60Degrees) { CheckCap(60); }
 TEST(Measure, ReadsTheContactLengthOfACapAt90Degrees) { CheckCap(90); }
 TEST(Measure, ReadsTheContactLengthOfACapAt120Degrees) { CheckCap(120); }
 
+// A free drop compressed by 0.1 % (its Tait pressure B (1.001^7 - 1)) in water at rest density,
+// so the jump read between R / 2 and R + 2h is that pressure whatever the drop's size; the
+// lattice disc has no deformation, and an ellipse of 14.4 by 10 spacings has
+// (a^2 - b^2) / (a^2 + b^2) = 0.349 less its lattice's 0.016 (0.333, summed over its cells).
+TEST(Measure, ReadsTheJumpAndTheDeformationOfAFreeDrop) {
+  for (const char* shape : {"circle", "ellipse"}) {
+    std::vector<std::string> set;
+    if (std::string(shape) == "ellipse")
+      set = {"fill.1.shape=ellipse", "fill.1.radius_x=0.072e-3", "fill.1.radius_y=0.05e-3"};
+    const Params p = LoadCase(test::CasePath("free_drop"), set).params;
+    State s = BuildInitialState(p);
+    for (int i = 0; i < s.n_fluid; ++i)
+      if (s.phase[i] == p.main_phase) s.rho[i] *= 1.001;
+    const Solver solver(p, std::move(s), /*resume=*/true);
+    const Diagnostics d = Measure(solver);
+    const double jump = p.TaitB() * (std::pow(1.001, 7) - 1);
+    EXPECT_NEAR(d.Get("pressure_jump"), jump, 1e-9 * jump) << shape;
+    EXPECT_NEAR(d.Get("centroid_x"), 0.15e-3, 1e-12) << shape;
+    EXPECT_NEAR(d.Get("centroid_y"), 0.15e-3, 1e-12) << shape;
+    const double a = 0.072, b = 0.05;
+    const double expected = std::string(shape) == "ellipse" ? (a * a - b * b) / (a * a + b * b) : 0;
+    EXPECT_NEAR(d.Get("deformation"), expected, 0.02) << shape;
+    EXPECT_EQ(d.Get("mean_speed"), 0) << shape;
+  }
+}
+
+// The drop's area-equivalent radius sets the reference: sigma / R, R = sqrt(N_main dx^2 / pi).
+TEST(Measure, FreeDropReferenceIsLaplaceOfItsArea) {
+  const Params p = LoadCase(test::CasePath("free_drop"), {}).params;
+  const Diagnostics ref = ReferenceAnswers(p, 448);
+  EXPECT_DOUBLE_EQ(ref.Get("pressure_jump"), p.sigma / std::sqrt(448 * 25e-12 / kPi));
+  EXPECT_EQ(ref.Get("deformation"), 0);
+}
+
 }  // namespace
 }  // namespace droplab

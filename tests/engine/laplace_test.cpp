@@ -1,39 +1,37 @@
-// A free oil drop in water settles to the Laplace pressure jump sigma / R (2D).
+// Free oil drops in water settle to the Laplace pressure jump sigma / R (2D), as set up in
+// app/case/validation_runs.cpp: a periodic box five radii wide, a drag of 1e5 / s that has the
+// acoustic ringing of the start gone by 0.05 ms, the jump averaged over the last quarter of
+// 0.1 ms. (With 2e4 / s the ringing was still +-100 Pa at 0.1 ms, and one snapshot read the
+// 12-spacing drop anywhere from -8 % to +4 %.)
 #include <gtest/gtest.h>
 
-#include <cstdio>
+#include <map>
 
-#include "engine/solver.h"
-#include "support/test_cases.h"
+#include "app/case/validation_runs.h"
+#include "support/pinned.h"
+#include "support/test_paths.h"
 
 namespace droplab {
 namespace {
 
-TEST(Laplace, FreeDropPressureJump) {
-  const double dx = 5e-6, R = 0.06e-3, size = 0.3e-3;
-  Params p = test::OilDiscInWater(dx, size, R);
-  // Drag damps the acoustic ringing of the start, so one snapshot shows the static jump.
-  p.damping_rate = 2e4;
-  p.damping_until = 1;
-  Solver solver(p);
-  test::RunTo(solver, 0.1e-3);
-  const State& s = solver.state();
-  const Vec2 centre(size / 2, size / 2);
-  double in = 0, out = 0;
-  int n_in = 0, n_out = 0;
-  for (int i = 0; i < s.n_fluid; ++i) {
-    const double r = (s.pos[i] - centre).norm();
-    if (r < 0.5 * R) in += s.pressure[i], ++n_in;
-    if (r > R + 2 * p.h()) out += s.pressure[i], ++n_out;
-  }
-  const double jump = in / n_in - out / n_out, expected = test::kSigma / R;
-  RecordProperty("pressure_jump_Pa", std::to_string(jump));
-  std::printf("pressure jump %.2f Pa, sigma / R = %.2f Pa (%+.2f %%)\n", jump, expected,
-              100 * (jump / expected - 1));
-  // Measured: 837.2 Pa against 841.25, -0.49 %. The tolerance is that plus one percentage
-  // point, so a regression of a percent or two fails.
-  EXPECT_NEAR(jump, expected, (0.0049 + 0.01) * expected);
+// Measured on 2026-12-17 (`droplab validate laplace_8 laplace_12`), relative to sigma / R with
+// R the radius of the drop's area. The deficit grows towards 5 % with the resolution (the
+// README's accuracy table; issue 15), so these pin today's method, not the answer.
+const std::map<std::string, std::vector<test::Pinned>> kMeasured = {
+    {"laplace_8", {{"pressure_jump", -0.0226}}},
+    {"laplace_12", {{"pressure_jump", -0.0374}}},
+};
+
+class Laplace : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Laplace, FreeDropPressureJump) {
+  const ValidationRun& run = FindValidationRun(GetParam());
+  RunSummary s;
+  ASSERT_EQ(RunValidation(run, test::CasesDir(), test::TempOut(run.name), 0, s), 0) << s.message;
+  test::ExpectWithinPinned(s, run.name, kMeasured.at(run.name));
 }
+
+INSTANTIATE_TEST_SUITE_P(Radii, Laplace, ::testing::Values("laplace_8", "laplace_12"));
 
 }  // namespace
 }  // namespace droplab
