@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "colour_fit.h"
+#include "reference.h"
 
 namespace droplab {
 namespace {
@@ -86,7 +87,7 @@ std::vector<double> FreeDrop(const Solver& solver) {
   }
   if (n_main == 0) return {kNaN, kNaN, kNaN, kNaN, kNaN};
   const Vec2 centre = s.pos[origin] + sum / n_main;
-  const double R = std::sqrt(n_main * p.dx * p.dx / std::numbers::pi);
+  const double R = AreaRadius(p, n_main);
   double p_in = 0, p_out = 0, ixx = 0, iyy = 0, speed = 0;
   int n_in = 0, n_out = 0;
   for (int i = 0; i < s.n_fluid; ++i) {

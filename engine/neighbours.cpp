@@ -110,32 +110,25 @@ void NeighbourList::BuildWallTails(const State& s, const CubicSpline2D& kernel) 
   const int nf = s.n_fluid, nw = s.n_wall();
   const double support2 = support_ * support_;
   wall_cand_begin_.resize(nw);
-  tail_offset_.assign(nw + 1, 0);
+  tail_offset_.assign(1, 0);
+  tail_j_.clear();
+  tail_w_.clear();  // r^2 until the kernel below
   for (int w = 0; w < nw; ++w) {
     const int* first = cand_.data() + cand_offset_[nf + w];
     const int* last = cand_.data() + cand_offset_[nf + w + 1];
     wall_cand_begin_[w] = static_cast<int>(std::lower_bound(first, last, nf) - cand_.data());
-    int kept = 0;
-    for (const int* c = cand_.data() + wall_cand_begin_[w]; c < last; ++c)
-      kept += grid_.Separation(s.pos[nf + w], s.pos[*c]).squaredNorm() < support2;
-    tail_offset_[w + 1] = tail_offset_[w] + kept;
-  }
-  tail_j_.resize(tail_offset_[nw]);
-  tail_w_.resize(tail_offset_[nw]);
-  tail_f_.resize(tail_offset_[nw]);
-  for (int w = 0; w < nw; ++w) {
-    int k = tail_offset_[w];
-    for (int c = wall_cand_begin_[w]; c < cand_offset_[nf + w + 1]; ++c) {
-      const double r2 = grid_.Separation(s.pos[nf + w], s.pos[cand_[c]]).squaredNorm();
+    for (const int* c = cand_.data() + wall_cand_begin_[w]; c < last; ++c) {
+      const double r2 = grid_.Separation(s.pos[nf + w], s.pos[*c]).squaredNorm();
       if (r2 < support2) {
-        tail_j_[k] = cand_[c];
-        tail_w_[k++] = r2;
+        tail_j_.push_back(*c);
+        tail_w_.push_back(r2);
       }
     }
-    const int first = tail_offset_[w], count = k - first;
-    kernel.WAndGradFactors(count, tail_w_.data() + first, tail_w_.data() + first,
-                           tail_f_.data() + first);
+    tail_offset_.push_back(static_cast<int>(tail_j_.size()));
   }
+  tail_f_.resize(tail_w_.size());
+  kernel.WAndGradFactors(static_cast<int>(tail_w_.size()), tail_w_.data(), tail_w_.data(),
+                         tail_f_.data());
 }
 
 // Raw pointers, so that the compiler need not reload the vectors' data after every store, and no

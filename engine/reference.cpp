@@ -5,6 +5,10 @@
 
 namespace droplab {
 
+double AreaRadius(const Params& p, int n_main) {
+  return std::sqrt(n_main * p.dx * p.dx / std::numbers::pi);
+}
+
 Diagnostics ReferenceAnswers(const Params& p, int n_main) {
   constexpr double kPi = std::numbers::pi;
   Diagnostics d;
@@ -33,9 +37,8 @@ Diagnostics ReferenceAnswers(const Params& p, int n_main) {
     d.values = {2 * R * std::sin(th), deg, deg, R * (1 - std::cos(th))};
   }
   if (p.diagnostics == DiagnosticsKind::kFreeDrop) {
-    const double R = std::sqrt(n_main * p.dx * p.dx / kPi);
     d.names = {"pressure_jump", "deformation"};
-    d.values = {p.sigma / R, 0.0};
+    d.values = {p.sigma / AreaRadius(p, n_main), 0.0};
   }
   return d;
 }

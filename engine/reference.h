@@ -12,6 +12,9 @@
 
 namespace droplab {
 
+// The radius of a disc of N_main lattice cells, sqrt(N_main dx^2 / pi): a free drop's R.
+double AreaRadius(const Params& params, int main_phase_particles);
+
 // Names and values of the answers this case has (none for a case without diagnostics).
 Diagnostics ReferenceAnswers(const Params& params, int main_phase_particles);
 

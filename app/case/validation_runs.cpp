@@ -56,7 +56,7 @@ const std::vector<ValidationRun>& ValidationRuns() {
     // resolution: about a minute and a half. Not run by the tests.
     r.push_back(at_twice_resolution(FindIn(r, "wetting_120"), "2.5e-6"));
     // Free drops (cases/free_drop.toml) 8, 12 and 24 spacings in radius at the paper's dx, in a
-    // periodic box five radii wide, held by a drag of 2e4 / s (the acoustic ringing of the start
+    // periodic box five radii wide, held by a drag of 1e5 / s (the acoustic ringing of the start
     // is gone by 0.05 ms): the Laplace jump sigma / R. The 12-spacing drop also at half and a
     // quarter of dx, 24 and 48 spacings: how the jump converges.
     const struct {

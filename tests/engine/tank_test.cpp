@@ -7,9 +7,7 @@
 
 #include <map>
 
-#include "app/case/validation_runs.h"
 #include "support/pinned.h"
-#include "support/test_paths.h"
 
 namespace droplab {
 namespace {
@@ -25,10 +23,7 @@ const std::map<std::string, std::vector<test::Pinned>> kMeasured = {
 class Tank : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(Tank, MeniscusMatchesTheArc) {
-  const ValidationRun& run = FindValidationRun(GetParam());
-  RunSummary s;
-  ASSERT_EQ(RunValidation(run, test::CasesDir(), test::TempOut(run.name), 0, s), 0) << s.message;
-  test::ExpectWithinPinned(s, run.name, kMeasured.at(run.name));
+  test::ExpectValidationRunWithinPinned(GetParam(), kMeasured.at(GetParam()));
 }
 
 INSTANTIATE_TEST_SUITE_P(Angles, Tank, ::testing::Values("tank_30", "tank_60", "tank_120"));

@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "app/case/outputs.h"
+#include "app/case/validation_runs.h"
+#include "support/test_paths.h"
 
 namespace droplab::test {
 
@@ -39,6 +41,15 @@ inline void ExpectWithinPinned(const RunSummary& s, const std::string& run,
         << (angle ? p.measured_error : 100 * p.measured_error) << (angle ? " deg" : " %")
         << " when the tolerance was set";
   }
+}
+
+// Runs the validation run `name` on all threads and checks it against its pins.
+inline void ExpectValidationRunWithinPinned(const std::string& name,
+                                            const std::vector<Pinned>& pins) {
+  const ValidationRun& run = FindValidationRun(name);
+  RunSummary s;
+  ASSERT_EQ(RunValidation(run, CasesDir(), TempOut(run.name), 0, s), 0) << s.message;
+  ExpectWithinPinned(s, run.name, pins);
 }
 
 }  // namespace droplab::test
