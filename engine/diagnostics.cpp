@@ -192,6 +192,8 @@ DiagnosticUnit UnitOf(const std::string& name) {
   if (name == "deformation" || name == "max_density_error") return {"", 1.0};
   if (name == "mean_speed" || name == "max_speed") return {"m/s", 1.0};
   if (name == "kinetic_energy") return {"J/m", 1.0};
+  if (name == "period") return {"ms", 1e3};
+  if (name == "decay_rate") return {"1/s", 1.0};
   return {"mm", 1e3};
 }
 

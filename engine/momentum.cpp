@@ -4,7 +4,6 @@
 
 namespace droplab {
 namespace {
-constexpr double kArtificialStressEps = 0.2;
 constexpr double kEta2OverH2 = 0.01;
 
 inline double Pow4(double x) {
@@ -42,9 +41,28 @@ void EquationOfState(const Params& p, State& s) {
   }
 }
 
+double ArtificialStressGradientShare(const CubicSpline2D& kernel, double dx) {
+  const double inv_w_dx = 1.0 / kernel.W(dx);
+  const int reach = static_cast<int>(std::ceil(kernel.support() / dx));
+  double all = 0, weighted = 0;
+  for (int a = -reach; a <= reach; ++a)
+    for (int b = -reach; b <= reach; ++b) {
+      const double r = dx * std::hypot(a, b);
+      if (r == 0 || r >= kernel.support()) continue;
+      double w, f;
+      kernel.WAndGradFactor(r, w, f);
+      const double x_dot_grad = f * r * r;
+      all += x_dot_grad;
+      weighted += Pow4(w * inv_w_dx) * x_dot_grad;
+    }
+  return weighted / all;
+}
+
 void Momentum(const Params& p, const CubicSpline2D& kernel, const PairList& pairs, double damping,
               State& s, std::vector<MomentumSide>& sides) {
   const double inv_w_dx = 1.0 / kernel.W(p.dx);
+  const double beta =
+      p.artificial_stress_gradient_free ? ArtificialStressGradientShare(kernel, p.dx) : 0.0;
   const double eta2 = kEta2OverH2 * p.h() * p.h();
   const int n = s.size();
   const int n_phases = static_cast<int>(p.phases.size());
@@ -62,7 +80,8 @@ void Momentum(const Params& p, const CubicSpline2D& kernel, const PairList& pair
         side.mass = s.mass[j];
         side.viscosity = p.phases[s.phase[j]].viscosity;
       }
-      side.stress = kArtificialStressEps * std::abs(s.pressure[j]) / (side.rho * side.rho);
+      side.stress = p.artificial_stress * std::abs(s.pressure[j] - p.background_pressure) /
+                    (side.rho * side.rho);
     }
   }
 #pragma omp parallel for schedule(static)
@@ -79,7 +98,7 @@ void Momentum(const Params& p, const CubicSpline2D& kernel, const PairList& pair
       const Vec2 g = pairs.f[k] * x;
       const double P_j = s.pressure[j];
       const double inv_rr = 1.0 / (rho_i * sj.rho);
-      const double f4 = Pow4(pairs.w[k] * inv_w_dx);
+      const double f4 = Pow4(pairs.w[k] * inv_w_dx) - beta;
       a -= sj.mass * ((P_i + P_j) * inv_rr + f4 * (R_i + sj.stress)) * g;
       a += (sj.mass * (mu_i + sj.viscosity) * inv_rr * x.dot(g) / (x.squaredNorm() + eta2)) *
            (v_i - s.vel[j]);

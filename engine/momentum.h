@@ -11,7 +11,19 @@
 //               + sum_j m_j (mu_i + mu_j) / (rho_i rho_j) (x_ij . grad_i W_ij) / (r^2 + eta^2) v_ij
 //               + a_s,i + g - damping v_i
 // The viscous term is Morris, Fox & Zhu 1997 with eta^2 = 0.01 h^2; the artificial stress is
-// Monaghan 2000 with f_ij = W_ij / W(dx), R_i = 0.2 |P_i| / rho_i^2 for either sign of pressure.
+// Monaghan 2000 with f_ij = W_ij / W(dx), R_i = eps |P_i - P_b| / rho_i^2 for either sign of
+// pressure (eps = Params::artificial_stress, 0.2). The background pressure is left out of it: it
+// is there to make the pressure term repel (above), and as eps P_b / rho^2 it would add a
+// stiffness of its own that holds contact lines back (the tank at P_b = 200 Pa: wall rise and
+// centre level up to 3.6 % short with it, within 1.8 % without).
+// On a lattice a smooth field R gives sum_j m_j f_ij^4 (R_i + R_j) grad_i W_ij = beta grad R,
+// beta = sum_j f^4 x_ij . grad W / sum_j x_ij . grad W (0.293 at h = 1.5 dx): the artificial
+// stress then carries eps beta = 6 % of every pressure gradient, so a drop holds its Laplace
+// jump with an EOS pressure 6 % low. Params::artificial_stress_gradient_free weighs the pairs by
+// f^4 - beta instead, beta summed over the initial square lattice: the pair force is still
+// antisymmetric (momentum is kept) and still repels a pair closer than dx (f > 1), a smooth
+// pressure field no longer feels it, and at the nearest-neighbour distance, where W'' = 0 for
+// h = 1.5 dx, the -beta part adds no stiffness.
 // Wall neighbours enter with the extrapolated pressure and no-slip velocity of wall_boundary.h,
 // their volume dx^2, and their real (zero) velocity in the continuity equation.
 // Density is advanced like position, with the half-step velocities (see solver.h): kicking it
@@ -29,6 +41,8 @@ namespace droplab {
 // d rho / dt from the current positions and velocities; walls enter with zero velocity.
 void Continuity(const PairList& pairs, State& state);
 void EquationOfState(const Params& params, State& state);
+// beta above, for the kernel and the lattice spacing dx.
+double ArtificialStressGradientShare(const CubicSpline2D& kernel, double dx);
 // What particle j brings to the momentum sum of a fluid particle of phase q: for a wall, the
 // density and mass of q's rest density and q's viscosity. Worked out once per particle and phase,
 // not once per pair.

@@ -77,6 +77,11 @@ struct Params {
   // continuum, but it keeps the pressures positive, so that where the case's own pressures are
   // smaller than the acoustic noise the particles are pushed apart, not together (momentum.h).
   double background_pressure = 0;
+  // eps of the artificial stress R_i = eps |P_i| / rho_i^2 (momentum.h); 0.2 is the paper's.
+  double artificial_stress = 0.2;
+  // Whether the artificial stress's weight f^4 loses the share that answers a smooth pressure
+  // field (momentum.h); false is the paper's f^4.
+  bool artificial_stress_gradient_free = true;
   Vec2 gravity = Vec2::Zero();
   double damping_rate = 0;  // 1/s; a drag -rate * v that speeds the approach to equilibrium
   double damping_until = std::numeric_limits<double>::infinity();  // s; acts while t < until

@@ -9,6 +9,13 @@ double AreaRadius(const Params& p, int n_main) {
   return std::sqrt(n_main * p.dx * p.dx / std::numbers::pi);
 }
 
+bool StartsAsEllipse(const Params& p) {
+  for (const FillRegion& f : p.fills)
+    if (f.phase == p.main_phase && f.shape == Shape::kEllipse && f.radii.x() != f.radii.y())
+      return true;
+  return false;
+}
+
 Diagnostics ReferenceAnswers(const Params& p, int n_main) {
   constexpr double kPi = std::numbers::pi;
   Diagnostics d;
@@ -37,8 +44,18 @@ Diagnostics ReferenceAnswers(const Params& p, int n_main) {
     d.values = {2 * R * std::sin(th), deg, deg, R * (1 - std::cos(th))};
   }
   if (p.diagnostics == DiagnosticsKind::kFreeDrop) {
-    d.names = {"pressure_jump", "deformation"};
-    d.values = {p.sigma / AreaRadius(p, n_main), 0.0};
+    const double R = AreaRadius(p, n_main);
+    d.names = {"pressure_jump", "deformation", "max_speed", "mean_speed"};
+    d.values = {p.sigma / R, 0.0, 0.0, 0.0};
+    if (StartsAsEllipse(p)) {
+      const Phase& in = p.phases[p.main_phase];
+      const Phase& out = p.phases[p.main_phase == 0 ? 1 : 0];
+      const double rho = in.rest_density + out.rest_density;
+      const double gamma = 4 * (in.viscosity + 3 * out.viscosity) / (rho * R * R);
+      const double omega2 = 6 * p.sigma / (rho * R * R * R);
+      d.names.insert(d.names.end(), {"period", "decay_rate"});
+      d.values.insert(d.values.end(), {2 * kPi / std::sqrt(omega2 - gamma * gamma), gamma});
+    }
   }
   return d;
 }

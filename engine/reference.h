@@ -7,13 +7,22 @@
 // Drop on the bottom wall with area A = N_main dx^2: A = R^2 (theta - sin theta cos theta),
 // contact_length = 2 R sin theta, height = R (1 - cos theta), both angles theta.
 // Free drop of area A = N_main dx^2 = pi R^2: pressure_jump = sigma / R (2D Laplace), deformation
-// 0 at rest.
+// 0 and every speed 0 at rest (what moves is spurious). A drop that starts as an ellipse oscillates in the n = 2 mode; for two fluids of
+// densities rho_1 (drop) and rho_2, viscosities mu_1, mu_2, with potential flow inside and out
+// (README, "Convergence", derives it):
+//   omega_0^2 = 6 sigma / ((rho_1 + rho_2) R^3)                      (inviscid, Lamb)
+//   decay_rate gamma = 4 (mu_1 + 3 mu_2) / ((rho_1 + rho_2) R^2)     (the potential flow's
+//                    viscous dissipation; the vorticity of the interface layer adds to it)
+//   period = 2 pi / sqrt(omega_0^2 - gamma^2)                        (a damped oscillator)
 #include "diagnostics.h"
 
 namespace droplab {
 
 // The radius of a disc of N_main lattice cells, sqrt(N_main dx^2 / pi): a free drop's R.
 double AreaRadius(const Params& params, int main_phase_particles);
+
+// Whether the main phase is filled into an ellipse that is not a circle: the drop oscillates.
+bool StartsAsEllipse(const Params& params);
 
 // Names and values of the answers this case has (none for a case without diagnostics).
 Diagnostics ReferenceAnswers(const Params& params, int main_phase_particles);

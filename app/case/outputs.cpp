@@ -41,6 +41,12 @@ std::string JsonObject(const Diagnostics& d, const char* indent) {
 
 }  // namespace
 
+double Measured(const RunSummary& s, const std::string& q) {
+  for (size_t k = 0; k < s.over_run.names.size(); ++k)
+    if (s.over_run.names[k] == q) return s.over_run.values[k];
+  return s.equilibrium.mean.Get(q);
+}
+
 SeriesWriter::SeriesWriter(const std::string& path, const std::vector<std::string>& names)
     : file_(std::fopen(path.c_str(), "w")) {
   if (file_ == nullptr) throw std::runtime_error(path + ": cannot create: " + std::strerror(errno));
@@ -118,6 +124,7 @@ void WriteSummary(const std::string& path, const RunSummary& s) {
     << "}"
     << ",\n  \"equilibrium\": " << JsonObject(s.equilibrium.mean, "  ")
     << ",\n  \"equilibrium_undefined_rows\": " << JsonObject(s.equilibrium.undefined, "  ")
+    << ",\n  \"over_run\": " << JsonObject(s.over_run, "  ")
     << ",\n  \"reference\": " << JsonObject(s.reference, "  ");
   if (!s.profile.empty()) {
     o << ",\n  \"profile_seconds\": {";

@@ -51,10 +51,17 @@ struct RunSummary {
   double equilibrium_from = 0, equilibrium_to = 0;
   Diagnostics final_values, reference;
   Series::Window equilibrium;
+  // Measured over the whole run rather than averaged at its end: the period and decay_rate of a
+  // free drop's deformation when it starts as an ellipse (engine/oscillation.h).
+  Diagnostics over_run;
   // Wall seconds by solver stage (Profile), then "outside the solver" (outputs, progress);
   // empty unless the run was profiled.
   std::vector<std::pair<std::string, double>> profile;
 };
+
+// A quantity as the tables compare it: from over_run where it is measured there, else the
+// equilibrium mean (NaN when neither has it).
+double Measured(const RunSummary& summary, const std::string& quantity);
 
 // Writes path atomically (temporary file, then rename). Throws std::runtime_error on failure.
 void WriteSummary(const std::string& path, const RunSummary& s);

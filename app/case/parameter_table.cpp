@@ -290,6 +290,18 @@ std::vector<Key> MakeKeys() {
                 "case's own are smaller than the acoustic noise (the tank), so that the particles "
                 "stay ordered; it also resists contact-line motion, so keep it small",
                 [](Case& c, int) -> double& { return c.params.background_pressure; }));
+  add(NumberKey("eos.artificial_stress", "", N::kOptional, Closed(0, 1),
+                "eps of the artificial stress eps |P - P_b| / rho^2 against particle clumping "
+                "(Monaghan 2000), for either sign of pressure as in the paper (P_b: "
+                "eos.background_pressure)",
+                [](Case& c, int) -> double& { return c.params.artificial_stress; }));
+  add(BoolKey("eos.artificial_stress_gradient_free",
+              "true weighs the artificial stress by f^4 - beta, beta the share of f^4 that "
+              "answers a smooth pressure field on the lattice (0.293 at h = 1.5 dx), so that it "
+              "resists clumping but carries none of the pressure gradient; false is the paper's "
+              "f^4, which carries 6 % of it (the Laplace jump then reads 5 % low; README, Where "
+              "the method differs)",
+              [](Case& c) -> bool& { return c.params.artificial_stress_gradient_free; }));
   add(NumberKey("gravity.x", "m/s^2", N::kOptional, {}, "body acceleration, x",
                 [](Case& c, int) -> double& { return c.params.gravity.x(); }));
   add(NumberKey("gravity.y", "m/s^2", N::kOptional, {}, "body acceleration, y",

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -13,6 +14,7 @@
 #include "app/case/run_driver.h"
 #include "app/case/state_file.h"
 #include "engine/diagnostics.h"
+#include "engine/oscillation.h"
 #include "engine/reference.h"
 #include "engine/solver.h"
 
@@ -86,6 +88,16 @@ void FinishSummary(const RunDriver& driver, const Series& series, double t_start
   summary.equilibrium_from =
       series.t.back() - driver.solver().params().equilibrium_fraction * (series.t.back() - t_start);
   summary.equilibrium = series.MeanFrom(summary.equilibrium_from);
+  const double period = summary.reference.Get("period");
+  if (std::isfinite(period)) {
+    // The first extremum after the start is half a period in; a quarter skips the start's
+    // acoustic ringing without losing it.
+    std::vector<double> deformation;
+    for (const Diagnostics& row : series.rows) deformation.push_back(row.Get("deformation"));
+    const Oscillation o = MeasureOscillation(series.t, deformation, t_start + 0.25 * period);
+    summary.over_run.names = {"period", "decay_rate"};
+    summary.over_run.values = {o.period, o.decay_rate};
+  }
 }
 
 // The stages' seconds over this run (the solver's Profile counts from its construction).

@@ -86,6 +86,39 @@ const std::vector<ValidationRun>& ValidationRuns() {
       run.why += std::string("; dx = ") + dx + " m";
       r.push_back(run);
     }
+    // The n = 2 oscillation of the paper's drop started as an ellipse of semi-axes R (1 + e)
+    // and R / (1 + e), e = 0.1, undamped, in a periodic box eight radii wide (its walls add
+    // 0.2 % to the period: the outer flow decays as r^-3): period and decay rate from the
+    // deformation's extrema over 0.6 ms (five half-periods), at 12, 24 and 48 spacings.
+    const ValidationRun oscillation{
+        "oscillation_12",
+        "free_drop",
+        {"domain.x_max=0.48e-3", "domain.y_max=0.48e-3", "fill.0.x_max=0.48e-3",
+         "fill.0.y_max=0.48e-3", "fill.1.shape=ellipse", "fill.1.centre_x=0.24e-3",
+         "fill.1.centre_y=0.24e-3", "fill.1.radius_x=0.066e-3", "fill.1.radius_y=0.05454545e-3",
+         "time.end=0.6e-3", "time.output_interval=2e-6"},
+        {"period", "decay_rate"},
+        "free drop 12 spacings in radius started as an ellipse (e = 0.1), box 8 radii, "
+        "undamped, 0.6 ms"};
+    // The spurious currents: the paper's drop left alone, undamped, its speeds averaged over
+    // 0.2-0.3 ms (after the start's acoustic ringing), at 12, 24 and 48 spacings.
+    const ValidationRun currents{"currents_12",
+                                 "free_drop",
+                                 {"time.end=0.3e-3", "diagnostics.equilibrium_fraction=0.3333"},
+                                 {"max_speed", "mean_speed"},
+                                 "free drop 12 spacings in radius, box 5 radii, undamped, "
+                                 "speeds averaged over 0.2-0.3 ms"};
+    for (const ValidationRun& base : {oscillation, currents}) {
+      r.push_back(base);
+      for (const auto& [dx, suffix] :
+           {std::pair{"2.5e-6", "_half_dx"}, std::pair{"1.25e-6", "_quarter_dx"}}) {
+        ValidationRun run = base;
+        run.name += suffix;
+        run.overrides.push_back(std::string("particles.dx=") + dx);
+        run.why += std::string("; dx = ") + dx + " m";
+        r.push_back(run);
+      }
+    }
     // The paper's own wall rules (METHOD.md section 3 as written: the wall copies the colour in
     // front of it, every contact-line particle within 2h is turned, the wall particles' normals
     // take part in the curvature), to show what the defaults change. Not run by the tests.

@@ -206,6 +206,7 @@ void DeclareValidate(CLI::App& app, Commands& c) {
       ->check(OneOf(names));
   s.add_option("--cases", o.cases, "folder of the case files")->capture_default_str();
   s.add_option("--out", o.out, "output folder, one subfolder a run")->capture_default_str();
+  AddSet(s, o.overrides);
   AddThreads(s, o.threads);
 }
 

@@ -29,7 +29,9 @@ int Validate(const ValidateOptions& o) {
   for (const ValidationRun* run : chosen) {
     std::fprintf(stderr, "validate: %s ...\n", run->name.c_str());
     RunSummary s;
-    const int code = RunValidation(*run, cases, out + "/" + run->name, threads, s);
+    ValidationRun changed = *run;
+    changed.overrides.insert(changed.overrides.end(), o.overrides.begin(), o.overrides.end());
+    const int code = RunValidation(changed, cases, out + "/" + run->name, threads, s);
     if (code == ExitCode(RunStatus::kInterrupted)) {
       // Ctrl-C stops the whole validation, not only the run in hand.
       accuracy += "| " + run->name + " | (" + s.message + ") | | | |\n";
@@ -43,7 +45,7 @@ int Validate(const ValidateOptions& o) {
     }
     char row[256];
     for (const std::string& q : run->compared) {
-      const double m = s.equilibrium.mean.Get(q), ref = s.reference.Get(q);
+      const double m = Measured(s, q), ref = s.reference.Get(q);
       const DiagnosticUnit unit = UnitOf(q);
       // A level that left the field of view (water at the lid) must not pass unseen.
       const double undefined = s.equilibrium.undefined.Get(q);
@@ -51,9 +53,14 @@ int Validate(const ValidateOptions& o) {
       if (undefined > 0)
         std::snprintf(note, sizeof note, " (undefined in %.0f of %d rows)", undefined,
                       s.equilibrium.rows);
-      std::snprintf(row, sizeof row, "| %s | %s (%s) | %.4g%s | %.4g | %+.1f %% |\n",
-                    run->name.c_str(), q.c_str(), unit.unit, m * unit.scale, note, ref * unit.scale,
-                    100 * (m - ref) / std::abs(ref));
+      // Against a reference of 0 (a drop at rest has no speed) the error is the value itself.
+      char error[64];
+      if (ref == 0)
+        std::snprintf(error, sizeof error, "%+.3g %s", (m - ref) * unit.scale, unit.unit);
+      else
+        std::snprintf(error, sizeof error, "%+.1f %%", 100 * (m - ref) / std::abs(ref));
+      std::snprintf(row, sizeof row, "| %s | %s (%s) | %.4g%s | %.4g | %s |\n", run->name.c_str(),
+                    q.c_str(), unit.unit, m * unit.scale, note, ref * unit.scale, error);
       accuracy += row;
     }
     int particles = 0;

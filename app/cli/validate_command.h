@@ -10,6 +10,8 @@ struct ValidateOptions {
   std::string cases = "cases", out = "out/validate";
   int threads = 0;
   std::vector<std::string> names;  // empty: every run
+  // Applied after each run's own overrides: what a key does to the accuracy table.
+  std::vector<std::string> overrides;
 };
 
 // 0 when every run ran (whatever its accuracy), else the exit code of the last that failed.

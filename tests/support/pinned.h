@@ -28,7 +28,7 @@ struct Pinned {
 inline void ExpectWithinPinned(const RunSummary& s, const std::string& run,
                                const std::vector<Pinned>& pins) {
   for (const Pinned& p : pins) {
-    const double measured = s.equilibrium.mean.Get(p.quantity),
+    const double measured = Measured(s, p.quantity),
                  reference = s.reference.Get(p.quantity);
     const bool angle = std::string(p.quantity).rfind("angle", 0) == 0;
     const double error =
