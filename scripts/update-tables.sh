@@ -17,7 +17,7 @@
 #                                             session_speed)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-tables="keys accuracy speed profile time_to_answer render_speed recording session_speed"
+tables="keys accuracy convergence speed profile time_to_answer render_speed recording session_speed"
 only=""
 if [[ ${1:-} == --only ]]; then
   shift
@@ -50,8 +50,52 @@ if want accuracy; then
 {
   echo "Measured on $machine, $(date -u +%Y-%m-%d), by \`scripts/update-tables.sh\`."
   echo
-  build/app/droplab validate --out out/validate
+  build/app/droplab validate --out out/validate | tee out/validate/tables.md
 } | replace README.md accuracy
+fi
+
+# From the accuracy table's runs (out/validate/tables.md): each quantity at each resolution and
+# the observed order between successive halvings of dx, log2(|error at dx| / |error at dx/2|).
+if want convergence; then
+{
+  echo "Made by \`scripts/update-tables.sh\` from the accuracy table's runs."
+  echo
+  echo "| quantity | run | dx (um) | measured | error | observed order |"
+  echo "| --- | --- | --- | --- | --- | --- |"
+  awk -F'|' '
+    function trim(x) { gsub(/^ +| +$/, "", x); return x }
+    FNR == NR {
+      if (NF < 6) next
+      run = trim($2); q = trim($3); sub(/ \(.*/, "", q)
+      measured[run, q] = trim($4); e = trim($6); error[run, q] = e
+      sub(/ .*/, "", e); value[run, q] = e + 0
+      next
+    }
+    {
+      # label ; runs ; dx list ; quantity
+      split($0, g, ";"); n = split(g[2], runs, " "); split(g[3], dxs, " "); q = g[4]
+      for (k = 1; k <= n; ++k) {
+        r = runs[k]
+        if (!((r, q) in measured)) continue
+        order = ""
+        if (k > 1 && ((runs[k - 1], q) in value) && value[r, q] != 0 && value[runs[k - 1], q] != 0)
+          order = sprintf("%.1f", log((value[runs[k - 1], q] < 0 ? -1 : 1) * value[runs[k - 1], q] / \
+                                      ((value[r, q] < 0 ? -1 : 1) * value[r, q])) / log(2))
+        printf "| %s | %s | %s | %s | %s | %s |\n", (k == 1 ? g[1] : ""), r, dxs[k], measured[r, q], error[r, q], order
+      }
+    }' out/validate/tables.md - <<'GROUPS'
+Laplace jump, 12-spacing drop (Pa);laplace_12 laplace_12_half_dx laplace_12_quarter_dx;5 2.5 1.25;pressure_jump
+n = 2 period (ms);oscillation_12 oscillation_12_half_dx;5 2.5;period
+n = 2 decay rate, against the potential-flow estimate (1/s);oscillation_12 oscillation_12_half_dx;5 2.5;decay_rate
+spurious currents, largest speed (m/s);currents_12 currents_12_half_dx currents_12_quarter_dx;5 2.5 1.25;max_speed
+spurious currents, mean speed (m/s);currents_12 currents_12_half_dx currents_12_quarter_dx;5 2.5 1.25;mean_speed
+120 degree drop, contact length (mm);wetting_120 wetting_120_fine;5 2.5;contact_length
+120 degree drop, angle (deg);wetting_120 wetting_120_fine;5 2.5;angle_left
+30 degree tank, wall rise (mm);tank_30 tank_30_fine;62.5 31.25;rise_left
+60 degree tank, wall rise (mm);tank_60 tank_60_fine;62.5 31.25;rise_left
+120 degree tank, wall rise (mm);tank_120 tank_120_fine;62.5 31.25;rise_left
+GROUPS
+} | replace README.md convergence
 fi
 
 if want speed; then

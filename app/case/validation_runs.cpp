@@ -41,7 +41,7 @@ const std::vector<ValidationRun>& ValidationRuns() {
     // The same at twice the paper's resolution (dx = 31.25 um, four times the particles, about
     // two minutes each): how the near-wall error shrinks with dx. Not run by the tests.
     for (size_t k = 0; k < 3; ++k) r.push_back(at_twice_resolution(r[k], "31.25e-6"));
-    for (int a : {60, 90, 120}) {
+    for (int a : {30, 60, 90, 120, 150}) {
       const std::string s = std::to_string(a);
       r.push_back({"wetting_" + s,
                    "wetting",
@@ -89,7 +89,7 @@ const std::vector<ValidationRun>& ValidationRuns() {
     // The n = 2 oscillation of the paper's drop started as an ellipse of semi-axes R (1 + e)
     // and R / (1 + e), e = 0.1, undamped, in a periodic box eight radii wide (its walls add
     // 0.2 % to the period: the outer flow decays as r^-3): period and decay rate from the
-    // deformation's extrema over 0.6 ms (five half-periods), at 12, 24 and 48 spacings.
+    // deformation's extrema over 0.6 ms (five half-periods), at 12 and 24 spacings.
     const ValidationRun oscillation{
         "oscillation_12",
         "free_drop",
@@ -108,10 +108,13 @@ const std::vector<ValidationRun>& ValidationRuns() {
                                  {"max_speed", "mean_speed"},
                                  "free drop 12 spacings in radius, box 5 radii, undamped, "
                                  "speeds averaged over 0.2-0.3 ms"};
+    // (The oscillation at a quarter of dx, 147,000 particles for 16,000 steps, would take 17
+    // minutes on two cores: not among them yet.)
     for (const ValidationRun& base : {oscillation, currents}) {
       r.push_back(base);
       for (const auto& [dx, suffix] :
            {std::pair{"2.5e-6", "_half_dx"}, std::pair{"1.25e-6", "_quarter_dx"}}) {
+        if (base.name == oscillation.name && dx == std::string("1.25e-6")) continue;
         ValidationRun run = base;
         run.name += suffix;
         run.overrides.push_back(std::string("particles.dx=") + dx);

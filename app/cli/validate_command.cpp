@@ -54,9 +54,12 @@ int Validate(const ValidateOptions& o) {
         std::snprintf(note, sizeof note, " (undefined in %.0f of %d rows)", undefined,
                       s.equilibrium.rows);
       // Against a reference of 0 (a drop at rest has no speed) the error is the value itself.
+      // Angles as a difference in degrees, the unit their targets are stated in.
       char error[64];
       if (ref == 0)
         std::snprintf(error, sizeof error, "%+.3g %s", (m - ref) * unit.scale, unit.unit);
+      else if (std::string(unit.unit) == "deg")
+        std::snprintf(error, sizeof error, "%+.2f deg", (m - ref) * unit.scale);
       else
         std::snprintf(error, sizeof error, "%+.1f %%", 100 * (m - ref) / std::abs(ref));
       std::snprintf(row, sizeof row, "| %s | %s (%s) | %.4g%s | %.4g | %s |\n", run->name.c_str(),
