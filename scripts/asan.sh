@@ -35,7 +35,7 @@ source scripts/sanitizer-env.sh "$PWD/build-asan/reports"
 status=0
 build-asan/tests/engine_unit_tests || status=$?
 build-asan/tests/engine_interface_tests \
-  --gtest_filter='-Radii/Laplace.*:StillFluid.LayeredFluidInAWalledBoxStaysStill' \
+  --gtest_filter='-StillFluid.LayeredFluidInAWalledBoxStaysStill' \
   || status=$?
 build-asan/tests/case_tests \
   --gtest_filter='-Run.OneAndTwoThreadsWriteTheSameBytes:Run.RestartContinuesBitForBit' || status=$?

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the measured tables in README.md and the key reference in cases/README.md from
-# real runs on this machine (about 35 minutes on 2 cores):
+# real runs on this machine (about 45 minutes on 2 cores):
 #   accuracy and run times   build/app/droplab validate
+#   convergence              from the accuracy table's runs (out/validate/tables.md)
 #   solver speed             build/bench/droplab_bench
 #   render speed             build/bench/droplab_render_bench
 #   recording overhead       droplab run against droplab record of each paper case
@@ -12,7 +13,7 @@
 #   case-file keys           build/app/droplab keys
 # Each table is replaced between its <!-- NAME:begin --> and <!-- NAME:end --> markers.
 #   scripts/update-tables.sh                  every table
-#   scripts/update-tables.sh --only NAME...   just these (keys accuracy speed profile
+#   scripts/update-tables.sh --only NAME...   just these (keys accuracy convergence speed profile
 #                                             time_to_answer render_speed recording
 #                                             session_speed)
 set -euo pipefail
@@ -57,6 +58,8 @@ fi
 # From the accuracy table's runs (out/validate/tables.md): each quantity at each resolution and
 # the observed order between successive halvings of dx, log2(|error at dx| / |error at dx/2|).
 if want convergence; then
+[[ -f out/validate/tables.md ]] ||
+  { echo "update-tables.sh: convergence needs out/validate/tables.md: run --only accuracy first" >&2; exit 1; }
 {
   echo "Made by \`scripts/update-tables.sh\` from the accuracy table's runs."
   echo

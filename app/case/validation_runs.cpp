@@ -55,6 +55,17 @@ const std::vector<ValidationRun>& ValidationRuns() {
     // The smallest drop for its contact length (12 spacings in radius), at twice the paper's
     // resolution: about a minute and a half. Not run by the tests.
     r.push_back(at_twice_resolution(FindIn(r, "wetting_120"), "2.5e-6"));
+    // The paper's drops undamped to 2 ms, the last 0.5 ms averaged: what the movies show, and
+    // what ../shared/reference/vof's interFoam runs compare with (about 40 s each).
+    for (int a : {60, 120}) {
+      const std::string s = std::to_string(a);
+      r.push_back({"wetting_" + s + "_undamped",
+                   "wetting",
+                   {"surface.contact_angle=" + s, "time.end=2e-3", "time.output_interval=1e-5",
+                    "diagnostics.equilibrium_fraction=0.25"},
+                   {"contact_length", "height", "angle_left", "angle_right"},
+                   "all walls at " + s + " deg, undamped, 2 ms, last 0.5 ms averaged"});
+    }
     // Free drops (cases/free_drop.toml) 8, 12 and 24 spacings in radius at the paper's dx, in a
     // periodic box five radii wide, held by a drag of 1e5 / s (the acoustic ringing of the start
     // is gone by 0.05 ms): the Laplace jump sigma / R. The 12-spacing drop also at half and a

@@ -12,12 +12,12 @@
 namespace droplab {
 namespace {
 
-// Errors measured on 2026-12-17 (the README's accuracy table, acoustic step 0.4 h / (c0 + v)),
-// relative to the reference.
+// Errors measured on 2026-12-17 (the README's accuracy table; artificial stress without the
+// background pressure and without a share in the pressure gradient), relative to the reference.
 const std::map<std::string, std::vector<test::Pinned>> kMeasured = {
-    {"tank_30", {{"rise_left", +0.0075}, {"rise_right", +0.0074}, {"level_centre", +0.0082}}},
-    {"tank_60", {{"rise_left", -0.0204}, {"rise_right", -0.0212}, {"level_centre", +0.0139}}},
-    {"tank_120", {{"rise_left", +0.0064}, {"rise_right", +0.0048}, {"level_centre", -0.0145}}},
+    {"tank_30", {{"rise_left", +0.0122}, {"rise_right", +0.0118}, {"level_centre", +0.0017}}},
+    {"tank_60", {{"rise_left", +0.0067}, {"rise_right", +0.0067}, {"level_centre", +0.0051}}},
+    {"tank_120", {{"rise_left", +0.0184}, {"rise_right", +0.0184}, {"level_centre", -0.0111}}},
 };
 
 class Tank : public ::testing::TestWithParam<const char*> {};

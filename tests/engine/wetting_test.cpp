@@ -11,25 +11,26 @@
 namespace droplab {
 namespace {
 
-// Errors measured on 2026-12-17 (the README's accuracy table, acoustic step 0.4 h / (c0 + v)):
-// lengths relative to the reference, angles in degrees above the contact angle. The angles' bias
-// of 0.7 to 1.9 degrees is most of the contact lengths' error (README, Accuracy).
+// Errors measured on 2026-12-17 (the README's accuracy table; artificial stress without a share in
+// the pressure gradient): lengths relative to the reference, angles in degrees above the contact
+// angle. The angles' bias of 0.8 to 1.8 degrees is most of the contact lengths' error (README,
+// Accuracy).
 const std::map<std::string, std::vector<test::Pinned>> kMeasured = {
     {"wetting_60",
-     {{"contact_length", -0.0090},
+     {{"contact_length", -0.0077},
       {"height", +0.0062},
-      {"angle_left", 0.723},
-      {"angle_right", 0.724}}},
+      {"angle_left", 0.820},
+      {"angle_right", 0.813}}},
     {"wetting_90",
-     {{"contact_length", -0.0251},
-      {"height", +0.0129},
-      {"angle_left", 1.873},
-      {"angle_right", 1.849}}},
+     {{"contact_length", -0.0245},
+      {"height", +0.0126},
+      {"angle_left", 1.793},
+      {"angle_right", 1.810}}},
     {"wetting_120",
-     {{"contact_length", -0.0075},
-      {"height", +0.0031},
-      {"angle_left", 1.484},
-      {"angle_right", 1.484}}},
+     {{"contact_length", -0.0062},
+      {"height", +0.0032},
+      {"angle_left", 1.397},
+      {"angle_right", 1.403}}},
 };
 
 class Wetting : public ::testing::TestWithParam<const char*> {};
