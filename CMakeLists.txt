@@ -27,10 +27,12 @@ pkg_check_modules(AVCODEC REQUIRED IMPORTED_TARGET libavcodec)
 pkg_check_modules(AVFORMAT REQUIRED IMPORTED_TARGET libavformat)
 pkg_check_modules(SWSCALE REQUIRED IMPORTED_TARGET libswscale)
 pkg_check_modules(AVUTIL REQUIRED IMPORTED_TARGET libavutil)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_subdirectory(engine)
 add_subdirectory(render)
 add_subdirectory(video)
+add_subdirectory(plot)
 add_subdirectory(app)
 
 option(DROPLAB_FUZZ "Build the libFuzzer targets (clang only; scripts/fuzz.sh)" OFF)

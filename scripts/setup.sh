@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 
 packages=(cmake g++ make pkg-config clang libclang-rt-14-dev libeigen3-dev libtomlplusplus-dev libcli11-dev libgtest-dev libbenchmark-dev
   libosmesa6-dev libstb-dev libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
-  libimgui-dev)
+  libimgui-dev libcairo2-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

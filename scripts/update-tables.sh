@@ -99,6 +99,19 @@ spurious currents, mean speed (m/s);currents_12 currents_12_half_dx currents_12_
 120 degree tank, wall rise (mm);tank_120 tank_120_fine;62.5 31.25;rise_left
 GROUPS
 } | replace README.md convergence
+# The undamped drops' contact length against interFoam's (../shared/reference/vof, README there).
+vof=../shared/reference/vof
+if [[ -f $vof/drop_t60_n102.csv && -f out/validate/wetting_60_undamped/series.csv ]]; then
+  build/app/droplab plot assets/images/spreading.png \
+    --curve "DropLab 60 deg=out/validate/wetting_60_undamped/series.csv:t:contact_length" \
+    --curve "DropLab 120 deg=out/validate/wetting_120_undamped/series.csv:t:contact_length" \
+    --dashed "interFoam 60 deg=$vof/drop_t60_n102.csv:t_s:contact_length_m" \
+    --dashed "interFoam 120 deg=$vof/drop_t120_n102.csv:t_s:contact_length_m" \
+    --x-scale 1e3 --y-scale 1e3 --x-label "t (ms)" --y-label "contact length (mm)" \
+    --title "Undamped drops on the floor at dx = 5 um: DropLab against interFoam"
+else
+  echo "update-tables.sh: no $vof or undamped runs; assets/images/spreading.png left as it was" >&2
+fi
 fi
 
 if want speed; then

@@ -15,6 +15,7 @@
 #include "app/cli/check_command.h"
 #include "app/cli/compare_command.h"
 #include "app/cli/record_command.h"
+#include "app/cli/plot_command.h"
 #include "app/cli/validate_command.h"
 #include "app/interactive/session.h"
 #include "render/view.h"
@@ -110,6 +111,7 @@ struct Commands {
   CompareOptions compare;
   ValidateOptions validate;
   CheckOptions check;
+  PlotOptions plot;
   std::string zoom;
 };
 
@@ -196,6 +198,30 @@ void DeclareCompare(CLI::App& app, Commands& c) {
       ->check(Number("a number from 0 to 1", [](double v) { return v >= 0 && v <= 1; }));
 }
 
+void DeclarePlot(CLI::App& app, Commands& c) {
+  PlotOptions& o = c.plot;
+  CLI::App& s = *app.add_subcommand(
+      "plot", "draw columns of CSV files (series.csv and the like) as a line chart, to a PNG");
+  s.add_option("OUT", o.out, "the PNG to write")->required();
+  s.add_option("--curve", o.curves,
+               "a solid curve: LABEL=FILE:XCOL:YCOL, columns named by the file's header row; "
+               "repeatable")
+      ->type_name("SPEC")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  s.add_option("--dashed", o.dashed,
+               "a dashed curve, the same form; the k-th takes the k-th solid curve's colour")
+      ->type_name("SPEC")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  s.add_option("--title", o.title, "text above the chart");
+  s.add_option("--x-label", o.x_label, "text under the x axis");
+  s.add_option("--y-label", o.y_label, "text along the y axis");
+  s.add_option("--x-scale", o.x_scale, "x values are multiplied by this (1e3: s to ms)")
+      ->capture_default_str();
+  s.add_option("--y-scale", o.y_scale, "y values are multiplied by this (1e3: m to mm)")
+      ->capture_default_str();
+  s.add_option("--size", o.size, "WxH in pixels")->capture_default_str();
+}
+
 void DeclareValidate(CLI::App& app, Commands& c) {
   ValidateOptions& o = c.validate;
   CLI::App& s = *app.add_subcommand(
@@ -236,6 +262,7 @@ int Dispatch(const std::string& command, Commands& c) {
   if (command == "compare") return Compare(c.compare);
   if (command == "validate") return Validate(c.validate);
   if (command == "check") return Check(c.check);
+  if (command == "plot") return Plot(c.plot);
   std::fputs(CaseKeysMarkdown().c_str(), stdout);  // keys
   return 0;
 }
@@ -253,6 +280,7 @@ int Main(int argc, char** argv) {
   DeclareCompare(app, c);
   DeclareValidate(app, c);
   DeclareCheck(app, c);
+  DeclarePlot(app, c);
   app.add_subcommand("keys", "print every case-file key as a Markdown table");
   std::string commands;
   bool known = false;
