@@ -41,16 +41,17 @@ const std::vector<ValidationRun>& ValidationRuns() {
     // The same at twice the paper's resolution (dx = 31.25 um, four times the particles, about
     // two minutes each): how the near-wall error shrinks with dx. Not run by the tests.
     for (size_t k = 0; k < 3; ++k) r.push_back(at_twice_resolution(r[k], "31.25e-6"));
+    // The 30 degree drop spreads furthest against the drag: at 0.6 ms its angle is still
+    // falling by a degree every 0.1 ms, by 2 ms by 0.05.
     for (int a : {30, 60, 90, 120, 150}) {
-      const std::string s = std::to_string(a);
+      const std::string s = std::to_string(a), end = a == 30 ? "2" : "0.6";
       r.push_back({"wetting_" + s,
                    "wetting",
-                   {"surface.contact_angle=" + s, "damping.rate=1e4", "time.end=0.6e-3",
+                   {"surface.contact_angle=" + s, "damping.rate=1e4", "time.end=" + end + "e-3",
                     "diagnostics.equilibrium_fraction=0.25"},
                    {"contact_length", "height", "angle_left", "angle_right"},
-                   "all walls at " + s +
-                       " deg, drag 1e4/s against the 0.23 ms ringing, 0.6 ms, "
-                       "last quarter averaged"});
+                   "all walls at " + s + " deg, drag 1e4/s against the 0.23 ms ringing, " + end +
+                       " ms, last quarter averaged"});
     }
     // The smallest drop for its contact length (12 spacings in radius), at twice the paper's
     // resolution: about a minute and a half. Not run by the tests.
