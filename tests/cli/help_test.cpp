@@ -62,7 +62,21 @@ TEST(Help, EveryCommandListsItsOptionsAsTheReadmeDoes) {
   const test::Captured top = Droplab({"--help"});
   EXPECT_EQ(top.code, 0);
   const std::map<std::string, std::string> readme = ReadmeCommands();
-  ASSERT_EQ(readme.size(), 7u) << "the README's command block was not found";
+  // Every command droplab --help lists has its line in the README's block, and no other.
+  std::set<std::string> listed;
+  const size_t subcommands = top.out.find("Subcommands:");
+  ASSERT_NE(subcommands, std::string::npos) << top.out;
+  std::istringstream lines(top.out.substr(subcommands));
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("  ", 0) == 0) {
+      std::istringstream words(line);
+      std::string name;
+      words >> name;
+      listed.insert(name);
+    }
+  std::set<std::string> documented;
+  for (const auto& [command, synopsis] : readme) documented.insert(command);
+  ASSERT_EQ(documented, listed) << "the README's command block and droplab --help differ";
   for (const auto& [command, synopsis] : readme) {
     SCOPED_TRACE(command);
     EXPECT_NE(top.out.find("  " + command + " "), std::string::npos) << top.out;
