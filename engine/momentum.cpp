@@ -59,10 +59,8 @@ double ArtificialStressGradientShare(const CubicSpline2D& kernel, double dx) {
 }
 
 void Momentum(const Params& p, const CubicSpline2D& kernel, const PairList& pairs, double damping,
-              State& s, std::vector<MomentumSide>& sides) {
+              double beta, State& s, std::vector<MomentumSide>& sides) {
   const double inv_w_dx = 1.0 / kernel.W(p.dx);
-  const double beta =
-      p.artificial_stress_gradient_free ? ArtificialStressGradientShare(kernel, p.dx) : 0.0;
   const double eta2 = kEta2OverH2 * p.h() * p.h();
   const int n = s.size();
   const int n_phases = static_cast<int>(p.phases.size());

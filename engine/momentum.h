@@ -50,8 +50,9 @@ struct MomentumSide {
   double rho, mass, stress, viscosity;  // stress: R_j
 };
 
-// `damping` is the drag rate in force now (0 when off); `sides` is scratch.
+// `damping` is the drag rate in force now (0 when off); `beta` the share subtracted from f^4
+// (ArtificialStressGradientShare, or 0 for the paper's form); `sides` is scratch.
 void Momentum(const Params& params, const CubicSpline2D& kernel, const PairList& pairs,
-              double damping, State& state, std::vector<MomentumSide>& sides);
+              double damping, double beta, State& state, std::vector<MomentumSide>& sides);
 
 }  // namespace droplab

@@ -50,6 +50,9 @@ Solver::Solver(Params params) : Solver(params, BuildInitialState(params)) {}
 Solver::Solver(Params params, State initial, bool resume)
     : params_(std::move(params)),
       kernel_(params_.h()),
+      stress_offset_(params_.artificial_stress_gradient_free
+                         ? ArtificialStressGradientShare(kernel_, params_.dx)
+                         : 0.0),
       neighbours_(params_, kernel_.support()),
       state_(std::move(initial)),
       event_done_(params_.events.size(), false) {
@@ -111,7 +114,7 @@ void Solver::Evaluate(double dt) {
   timer.Lap(kStageCurvature);
   SurfaceForce(params_, s);
   const double damping = s.time < params_.damping_until ? params_.damping_rate : 0.0;
-  Momentum(params_, kernel_, pairs_, damping, s, momentum_scratch_);
+  Momentum(params_, kernel_, pairs_, damping, stress_offset_, s, momentum_scratch_);
   timer.Lap(kStageForces);
 }
 

@@ -84,6 +84,7 @@ class Solver {
 
   Params params_;
   CubicSpline2D kernel_;
+  double stress_offset_;  // beta of momentum.h, fixed by the kernel and dx: summed once
   NeighbourList neighbours_;
   State state_;
   PairList pairs_;
