@@ -35,13 +35,48 @@ struct Extent {
   double lo = kNaN, hi = kNaN;
 };
 
-// The longest run of cbar >= 0.5 along the horizontal line at y, ends interpolated.
-Extent MainExtentAt(const Solver& s, double y) {
+// A wall the drop diagnostics measure along: the axis across it (0: x, 1: y), the coordinate of
+// its surface, the sign that points from it into the fluid, and the sign of "right" along it as
+// seen with the picture turned so that the wall is the floor (bottom +x, top -x, left -y,
+// right +y).
+struct WallFrame {
+  int across = 1;
+  double surface = 0;
+  double inward = 1;
+  double rightward = 1;
+  int along() const { return 1 - across; }
+  double Distance(const Vec2& q) const { return inward * (q[across] - surface); }
+  bool Within(const Vec2& q, double d) const {
+    return inward > 0 ? q[across] < surface + d : q[across] > surface - d;
+  }
+  double U(const Vec2& q) const { return rightward * q[along()]; }  // "left" is smaller
+  Vec2 At(double along_coord, double across_coord) const {
+    Vec2 q;
+    q[along()] = along_coord;
+    q[across] = across_coord;
+    return q;
+  }
+};
+
+WallFrame FrameOf(const Params& p, Side side) {
+  WallFrame f;
+  f.across = (side == kBottom || side == kTop) ? 1 : 0;
+  const bool low = side == kBottom || side == kLeft;
+  f.surface = low ? p.domain_min[f.across] : p.domain_max[f.across];
+  f.inward = low ? 1.0 : -1.0;
+  f.rightward = (side == kBottom || side == kRight) ? 1.0 : -1.0;
+  return f;
+}
+
+// The longest run of cbar >= 0.5 along the line parallel to the wall at `across_coord`, ends
+// interpolated, as coordinates along the wall's axis (lo < hi).
+Extent MainExtentAt(const Solver& s, const WallFrame& f, double across_coord) {
   const Params& p = s.params();
+  const int a = f.along();
   const double step = 0.25 * p.dx;
-  const double x_lo = p.domain_min.x() + 0.5 * p.dx, x_hi = p.domain_max.x() - 0.5 * p.dx;
+  const double x_lo = p.domain_min[a] + 0.5 * p.dx, x_hi = p.domain_max[a] - 0.5 * p.dx;
   Extent best, run;
-  double x_prev = x_lo, c_prev = SampleColour(s, Vec2(x_lo, y));
+  double x_prev = x_lo, c_prev = SampleColour(s, f.At(x_lo, across_coord));
   bool inside = c_prev >= 0.5;
   if (inside) run.lo = x_lo;
   const auto close_run = [&](double end) {
@@ -49,7 +84,7 @@ Extent MainExtentAt(const Solver& s, double y) {
     if (!std::isfinite(best.lo) || run.hi - run.lo > best.hi - best.lo) best = run;
   };
   for (double x = x_lo + step; x <= x_hi + 1e-12 * step; x += step) {
-    const double c = SampleColour(s, Vec2(x, y));
+    const double c = SampleColour(s, f.At(x, across_coord));
     if (!std::isfinite(c)) continue;
     const bool now = c >= 0.5;
     if (now != inside) {
@@ -65,9 +100,25 @@ Extent MainExtentAt(const Solver& s, double y) {
   return best;
 }
 
-double AngleWithBottom(const Circle& c, double y_wall) {
+// The Shepard mean of the fluid's velocity along the wall within the kernel support of q: the
+// speed of a contact line there, which the particles carry.
+double SpeedAlongWall(const Solver& solver, const WallFrame& f, const Vec2& q) {
+  if (!q.allFinite()) return kNaN;
+  const State& s = solver.state();
+  double sum = 0, weight = 0;
+  solver.grid().ForEachWithin(s.pos, q, solver.kernel().support(),
+                              [&](int j, const Vec2&, double r2) {
+                                if (s.is_wall(j)) return;
+                                const double w = solver.kernel().W(std::sqrt(r2));
+                                sum += w * s.vel[j][f.along()];
+                                weight += w;
+                              });
+  return weight > 0 ? std::abs(sum / weight) : kNaN;
+}
+
+double AngleWithWall(const Circle& c, const WallFrame& f) {
   if (!std::isfinite(c.radius)) return kNaN;
-  const double arg = std::clamp(-(c.centre.y() - y_wall) / c.radius, -1.0, 1.0);
+  const double arg = std::clamp(-f.Distance(c.centre) / c.radius, -1.0, 1.0);
   return std::acos(arg) * 180.0 / std::numbers::pi;
 }
 
@@ -100,6 +151,54 @@ std::vector<double> FreeDrop(const Solver& solver) {
   }
   const double jump = n_in && n_out ? p_in / n_in - p_out / n_out : kNaN;
   return {jump, (ixx - iyy) / (ixx + iyy), centre.x(), centre.y(), speed / s.n_fluid};
+}
+
+// Every length along and across the wall of Params::diagnostics_wall (WallFrame).
+std::vector<double> Drop(const Solver& solver) {
+  const Params& p = solver.params();
+  const State& s = solver.state();
+  const double dx = p.dx;
+  const WallFrame f = FrameOf(p, p.diagnostics_wall);
+  const auto to_wall = [](double first, double second) { return first + 0.5 * (first - second); };
+  const double first_row = f.surface + f.inward * 0.5 * dx;
+  const Extent e1 = MainExtentAt(solver, f, first_row);
+  const Extent e2 = MainExtentAt(solver, f, f.surface + f.inward * 1.5 * dx);
+  const double lo = to_wall(e1.lo, e2.lo), hi = to_wall(e1.hi, e2.hi);
+  const double length = hi - lo;
+  Vec2 centroid = Vec2::Zero();
+  int count = 0, on_wall = 0;
+  for (int i = 0; i < s.n_fluid; ++i) {
+    if (s.phase[i] != p.main_phase) continue;
+    centroid += s.pos[i];
+    ++count;
+    if (f.Within(s.pos[i], dx)) ++on_wall;
+  }
+  centroid /= std::max(count, 1);
+  const std::vector<Vec2> pts = InterfacePoints(solver, p.domain_min, p.domain_max, 0.5 * dx);
+  std::vector<Vec2> left, right;
+  double top = kNaN;
+  for (const Vec2& q : pts) {
+    const double d = f.Distance(q);
+    if (!(d <= top)) top = d;
+    if (f.Within(q, 2.0 * p.h())) continue;
+    (f.U(q) < f.U(centroid) ? left : right).push_back(q);
+  }
+  // Left and right as seen with the wall turned to the floor.
+  const double contact_left = f.rightward > 0 ? lo : hi;
+  const double contact_right = f.rightward > 0 ? hi : lo;
+  const double speed_left = SpeedAlongWall(solver, f, f.At(contact_left, first_row));
+  const double speed_right = SpeedAlongWall(solver, f, f.At(contact_right, first_row));
+  const int at_start = solver.first_layer_main_at_start();
+  return {length,
+          AngleWithWall(FitCircle(left), f),
+          AngleWithWall(FitCircle(right), f),
+          top,
+          centroid.x(),
+          centroid.y(),
+          contact_left,
+          contact_right,
+          0.5 * (speed_left + speed_right),
+          at_start > 0 ? static_cast<double>(on_wall) / at_start : kNaN};
 }
 
 }  // namespace
@@ -152,34 +251,13 @@ std::vector<Vec2> InterfacePoints(const Solver& solver, const Vec2& lo, const Ve
   return pts;
 }
 
-Circle FitCircle(const std::vector<Vec2>& pts) {
-  if (pts.size() < 3) return {Vec2::Zero(), kNaN};
-  // Centred coordinates keep the normal equations well conditioned at micrometre scales.
-  Vec2 mean = Vec2::Zero();
-  for (const Vec2& q : pts) mean += q;
-  mean /= static_cast<double>(pts.size());
-  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d b = Eigen::Vector3d::Zero();
-  for (const Vec2& q : pts) {
-    const Vec2 d = q - mean;
-    const Eigen::Vector3d row(d.x(), d.y(), 1.0);
-    const double rhs = d.squaredNorm();
-    A += row * row.transpose();
-    b += rhs * row;
-  }
-  const Eigen::Vector3d sol = A.ldlt().solve(b);
-  const Vec2 centre(0.5 * sol[0], 0.5 * sol[1]);
-  const double r2 = sol[2] + centre.squaredNorm();
-  if (!(r2 > 0)) return {Vec2::Zero(), kNaN};
-  return {centre + mean, std::sqrt(r2)};
-}
-
 std::vector<std::string> DiagnosticNames(const Params& p) {
   std::vector<std::string> names;
   if (p.diagnostics == DiagnosticsKind::kMeniscus)
     names = {"rise_left", "rise_right", "level_centre"};
   if (p.diagnostics == DiagnosticsKind::kDrop)
-    names = {"contact_length", "angle_left", "angle_right", "height", "centroid_x", "centroid_y"};
+    names = {"contact_length", "angle_left",   "angle_right",   "height",        "centroid_x",
+             "centroid_y",     "contact_left", "contact_right", "contact_speed", "wall_fraction"};
   if (p.diagnostics == DiagnosticsKind::kFreeDrop)
     names = {"pressure_jump", "deformation", "centroid_x", "centroid_y", "mean_speed"};
   for (const char* n : {"kinetic_energy", "max_speed", "max_density_error"}) names.push_back(n);
@@ -189,8 +267,9 @@ std::vector<std::string> DiagnosticNames(const Params& p) {
 DiagnosticUnit UnitOf(const std::string& name) {
   if (name.rfind("angle", 0) == 0) return {"deg", 1.0};
   if (name == "pressure_jump") return {"Pa", 1.0};
-  if (name == "deformation" || name == "max_density_error") return {"", 1.0};
-  if (name == "mean_speed" || name == "max_speed") return {"m/s", 1.0};
+  if (name == "deformation" || name == "max_density_error" || name == "wall_fraction")
+    return {"", 1.0};
+  if (name == "mean_speed" || name == "max_speed" || name == "contact_speed") return {"m/s", 1.0};
   if (name == "kinetic_energy") return {"J/m", 1.0};
   if (name == "period") return {"ms", 1e3};
   if (name == "decay_rate") return {"1/s", 1.0};
@@ -212,36 +291,7 @@ Diagnostics Measure(const Solver& solver) {
     const double centre = LevelAt(solver, 0.5 * (xl + xr));
     d.values = {left - p.meniscus_level, right - p.meniscus_level, centre - p.meniscus_level};
   }
-  if (p.diagnostics == DiagnosticsKind::kDrop) {
-    const double yw = p.domain_min.y();
-    const Extent e1 = MainExtentAt(solver, yw + 0.5 * dx);
-    const Extent e2 = MainExtentAt(solver, yw + 1.5 * dx);
-    const double length = to_wall(e1.hi, e2.hi) - to_wall(e1.lo, e2.lo);
-    Vec2 centroid = Vec2::Zero();
-    int count = 0;
-    for (int i = 0; i < s.n_fluid; ++i) {
-      if (s.phase[i] != p.main_phase) continue;
-      centroid += s.pos[i];
-      ++count;
-    }
-    centroid /= std::max(count, 1);
-    const std::vector<Vec2> pts =
-        InterfacePoints(solver, p.domain_min, p.domain_max, 0.5 * dx);
-    std::vector<Vec2> left, right;
-    double top = kNaN;
-    const double clear = yw + 2.0 * p.h();
-    for (const Vec2& q : pts) {
-      if (!(q.y() <= top)) top = q.y();
-      if (q.y() < clear) continue;
-      (q.x() < centroid.x() ? left : right).push_back(q);
-    }
-    d.values = {length,
-                AngleWithBottom(FitCircle(left), yw),
-                AngleWithBottom(FitCircle(right), yw),
-                top - yw,
-                centroid.x(),
-                centroid.y()};
-  }
+  if (p.diagnostics == DiagnosticsKind::kDrop) d.values = Drop(solver);
 
   if (p.diagnostics == DiagnosticsKind::kFreeDrop) d.values = FreeDrop(solver);
 

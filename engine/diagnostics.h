@@ -5,10 +5,17 @@
 //   level is found along the first and second fluid layers at each wall and extrapolated
 //   linearly to the wall plane, where the analytic answer is stated (on the first layer alone
 //   the 30 degree meniscus would read about 5 % low).
-// Drop (resting on the bottom wall): contact_length from the main phase's extent along the first
-//   two fluid layers, extrapolated to the wall the same way; angle_left, angle_right from circles
-//   fitted to the interface points more than 2h above the wall on each side of the centroid;
-//   height of the highest interface point; centroid_x, centroid_y of the main phase.
+// Drop (resting on the wall Params::diagnostics_wall; "left" and "right" as seen with the picture
+//   turned so that this wall is the floor: along +x on the bottom, -x on the top, -y on the left
+//   wall, +y on the right): contact_length from the main phase's extent along the first two fluid
+//   layers, extrapolated to the wall the same way; contact_left, contact_right, the ends of that
+//   extent (coordinates along the wall's axis, x or y); contact_speed, the mean over the two
+//   ends of |the fluid's velocity along the wall| (Shepard mean within the kernel support of
+//   the end, on the first layer; the particles carry the contact line); angle_left,
+//   angle_right from circles fitted to the interface points more than 2h from the wall on each
+//   side of the centroid; height of the interface point farthest from the wall; centroid_x,
+//   centroid_y of the main phase; wall_fraction, the main-phase particles within dx of the
+//   wall over their number when the solver started (0: detached; NaN if none touched then).
 // Free drop (main phase away from every wall, METHOD.md section 6's Laplace case): pressure_jump,
 //   the mean pressure of the fluid within R / 2 of the main phase's centroid less the mean beyond
 //   R + 2h (R = sqrt(N_main dx^2 / pi), the radius of the drop's area); deformation,
@@ -21,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "circle_fit.h"
 #include "solver.h"
 
 namespace droplab {
@@ -52,12 +60,5 @@ double SampleColour(const Solver& solver, const Vec2& p,
 // Points where the 0.5 level of cbar crosses the edges of a grid of spacing `step` over the box.
 std::vector<Vec2> InterfacePoints(const Solver& solver, const Vec2& lo, const Vec2& hi,
                                   double step);
-
-struct Circle {
-  Vec2 centre;
-  double radius;
-};
-// Algebraic least-squares circle (Kasa 1976); radius NaN for fewer than three points.
-Circle FitCircle(const std::vector<Vec2>& points);
 
 }  // namespace droplab

@@ -23,6 +23,18 @@ struct WallSpec {
   bool present = false;
   int layers = 0;                 // rows of dummy particles, each dx thick
   double contact_angle_deg = 90;  // static angle through the main phase
+  // The hysteresis window through the main phase (contact_hysteresis.h): a contact line on this
+  // wall is pinned while its angle lies in [receding, advancing]. NaN: the static angle, so
+  // that an unset end closes the window there.
+  double advancing_angle_deg = std::numeric_limits<double>::quiet_NaN();
+  double receding_angle_deg = std::numeric_limits<double>::quiet_NaN();
+  double advancing() const {
+    return advancing_angle_deg == advancing_angle_deg ? advancing_angle_deg : contact_angle_deg;
+  }
+  double receding() const {
+    return receding_angle_deg == receding_angle_deg ? receding_angle_deg : contact_angle_deg;
+  }
+  bool HasWindow() const { return present && advancing() > receding(); }
 };
 
 enum class Shape { kRectangle, kCircle, kEllipse };
@@ -37,13 +49,26 @@ struct FillRegion {
   bool Contains(const Vec2& p) const;
 };
 
-// At `time`, give every particle of `phase` the velocity V_x = D y (l - y), y measured from the
-// bottom of the domain, with peak `peak_speed` at y = l / 2 (the paper's shear flow, eq. 22).
+// The paper's shear flow (eq. 22): V_x = D y (l - y), y measured from the bottom of the domain,
+// peak `peak_speed` at y = l / 2.
+// kSetOnce (the paper's words, "then give the water particles a velocity"): at `time`, every
+// particle of `phase` gets that velocity, once.
+// kDrive: from `time` on, the particles of `phase` higher than `above` are pulled towards it,
+// dv_x/dt += rate (V_x(y) - v_x): the flow far from the drop is held by what drives it, as a
+// channel's pressure gradient would, instead of decaying as the drop and the wall slow it.
+enum class ShearKind { kSetOnce, kDrive };
 struct ShearEvent {
   double time = 0;
+  ShearKind kind = ShearKind::kSetOnce;
   int phase = 0;
   double peak_speed = 0;  // m/s
   double height = 0;      // l, m
+  double above = 0;       // m from the bottom; kDrive only
+  double rate = 1e5;      // 1/s; kDrive only
+  double SpeedAt(double y) const {
+    const double D = 4.0 * peak_speed / (height * height);
+    return y > 0 && y < height ? D * y * (height - y) : 0.0;
+  }
 };
 
 // How wall particles get their colour (wall_adhesion.h).
@@ -93,6 +118,7 @@ struct Params {
   std::vector<ShearEvent> events;
 
   DiagnosticsKind diagnostics = DiagnosticsKind::kNone;
+  Side diagnostics_wall = kBottom;    // the wall a drop's diagnostics are measured along
   double meniscus_level = 0;          // initial interface height for the meniscus diagnostics, m
   double equilibrium_fraction = 0.2;  // the last part of the run averaged as "equilibrium"
 
@@ -101,6 +127,11 @@ struct Params {
   double ShownContactAngle() const {
     return walls[kBottom].present ? walls[kBottom].contact_angle_deg
                                   : walls[kLeft].contact_angle_deg;
+  }
+  bool AnyWindow() const {
+    for (const WallSpec& w : walls)
+      if (w.HasWindow()) return true;
+    return false;
   }
   // One Tait stiffness for all phases, the stiffest, so pressure is continuous at the interface.
   double TaitB() const;

@@ -36,12 +36,17 @@ Diagnostics ReferenceAnswers(const Params& p, int n_main) {
     d.values = {rise, rise, centre};
   }
   if (p.diagnostics == DiagnosticsKind::kDrop) {
-    const double deg = p.walls[kBottom].contact_angle_deg;
+    const double deg = p.walls[p.diagnostics_wall].contact_angle_deg;
     const double th = deg * kPi / 180.0;
     const double area = n_main * p.dx * p.dx;
     const double R = std::sqrt(area / (th - std::sin(th) * std::cos(th)));
     d.names = {"contact_length", "angle_left", "angle_right", "height"};
     d.values = {2 * R * std::sin(th), deg, deg, R * (1 - std::cos(th))};
+    // A drop on a wall with a hysteresis window is there to stay put (contact_hysteresis.h).
+    if (p.walls[p.diagnostics_wall].HasWindow()) {
+      d.names.push_back("contact_drift");
+      d.values.push_back(0.0);
+    }
   }
   if (p.diagnostics == DiagnosticsKind::kFreeDrop) {
     const double R = AreaRadius(p, n_main);

@@ -4,12 +4,13 @@
 // the left wall): R = W / (2 |cos theta|), A_seg = R^2 (|pi/2 - theta| - |cos theta| sin theta),
 // the level at the wall moves by sign(cos theta) A_seg / W and the centre by that minus
 // sign(cos theta) R (1 - sin theta).
-// Drop on the bottom wall with area A = N_main dx^2: A = R^2 (theta - sin theta cos theta),
-// contact_length = 2 R sin theta, height = R (1 - cos theta), both angles theta.
-// Free drop of area A = N_main dx^2 = pi R^2: pressure_jump = sigma / R (2D Laplace), deformation
-// 0 and every speed 0 at rest (what moves is spurious). A drop that starts as an ellipse oscillates in the n = 2 mode; for two fluids of
-// densities rho_1 (drop) and rho_2, viscosities mu_1, mu_2, with potential flow inside and out
-// (README, "Convergence", derives it):
+// Drop on the wall Params::diagnostics_wall with area A = N_main dx^2: A = R^2 (theta - sin theta
+// cos theta), contact_length = 2 R sin theta, height = R (1 - cos theta), both angles theta (theta:
+// the wall's static angle); with a hysteresis window on that wall, contact_drift 0. Free drop of
+// area A = N_main dx^2 = pi R^2: pressure_jump = sigma / R (2D Laplace), deformation 0 and every
+// speed 0 at rest (what moves is spurious). A drop that starts as an ellipse oscillates in the n =
+// 2 mode; for two fluids of densities rho_1 (drop) and rho_2, viscosities mu_1, mu_2, with
+// potential flow inside and out (README, "Convergence", derives it):
 //   omega_0^2 = 6 sigma / ((rho_1 + rho_2) R^3)                      (inviscid, Lamb)
 //   decay_rate gamma = 4 (mu_1 + 3 mu_2) / ((rho_1 + rho_2) R^2)     (the potential flow's
 //                    viscous dissipation; the vorticity of the interface layer adds to it)

@@ -114,12 +114,18 @@ State BuildInitialState(const Params& p) {
 }
 
 void ApplyShearEvent(const Params& p, const ShearEvent& e, State& s) {
-  const double l = e.height;
-  const double D = 4.0 * e.peak_speed / (l * l);
   for (int i = 0; i < s.n_fluid; ++i) {
     if (s.phase[i] != e.phase) continue;
+    s.vel[i] = Vec2(e.SpeedAt(s.pos[i].y() - p.domain_min.y()), 0.0);
+  }
+}
+
+void ApplyShearDrive(const Params& p, const ShearEvent& e, State& s) {
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < s.n_fluid; ++i) {
     const double y = s.pos[i].y() - p.domain_min.y();
-    s.vel[i] = Vec2(y > 0 && y < l ? D * y * (l - y) : 0.0, 0.0);
+    if (s.phase[i] != e.phase || y <= e.above) continue;
+    s.accel[i].x() += e.rate * (e.SpeedAt(y) - s.vel[i].x());
   }
 }
 

@@ -14,5 +14,7 @@ void AssignWallAngles(const Params& params, State& state);
 
 // Give each fluid particle of `phase` the shear profile of `event` (METHOD.md section 5, case 4.3).
 void ApplyShearEvent(const Params& params, const ShearEvent& event, State& state);
+// Adds the pull of a kDrive event towards its profile to the accelerations (params.h).
+void ApplyShearDrive(const Params& params, const ShearEvent& event, State& state);
 
 }  // namespace droplab

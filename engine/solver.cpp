@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "contact_hysteresis.h"
 #include "momentum.h"
 #include "setup.h"
 #include "surface_tension.h"
@@ -29,6 +30,19 @@ class StageTimer {
   Profile& profile_;
   Clock::time_point t0_;
 };
+
+int FirstLayerMain(const Params& p, const State& s) {
+  const Side side = p.diagnostics_wall;
+  const int axis = (side == kBottom || side == kTop) ? 1 : 0;
+  const bool low = side == kBottom || side == kLeft;
+  int n = 0;
+  for (int i = 0; i < s.n_fluid; ++i) {
+    if (s.phase[i] != p.main_phase) continue;
+    const double x = s.pos[i][axis];
+    if (low ? x < p.domain_min[axis] + p.dx : x > p.domain_max[axis] - p.dx) ++n;
+  }
+  return n;
+}
 
 std::string Where(const State& s) {
   char buf[96];
@@ -69,12 +83,32 @@ Solver::Solver(Params params, State initial, bool resume)
     Evaluate(0.0);
   }
   limits_ = ComputeStepLimits(params_, state_);
+  first_layer_main_at_start_ = FirstLayerMain(params_, state_);
 }
 
 void Solver::SetContactAngle(int side, double degrees) {
-  params_.walls[side].contact_angle_deg = degrees;
+  WallSpec& w = params_.walls[side];
+  // A window keeps the static angle inside it: the end it passes goes with it.
+  if (w.HasWindow()) {
+    w.receding_angle_deg = std::min(w.receding(), degrees);
+    w.advancing_angle_deg = std::max(w.advancing(), degrees);
+  }
+  w.contact_angle_deg = degrees;
   AssignWallAngles(params_, state_);
   wall_readings_ = WallReadings{};  // the reading points move with the angle
+}
+
+void Solver::SetContactWindow(int side, double receding, double advancing) {
+  WallSpec& w = params_.walls[side];
+  w.receding_angle_deg = receding;
+  w.advancing_angle_deg = advancing;
+  w.contact_angle_deg = std::clamp(w.contact_angle_deg, receding, advancing);
+  AssignWallAngles(params_, state_);
+  wall_readings_ = WallReadings{};  // its lists reach as far as the window moves the points
+  if (!params_.AnyWindow()) {
+    contact_lines_.clear();
+    held_.clear();
+  }
 }
 
 void Solver::SetSurfaceTension(double sigma) { params_.sigma = sigma; }
@@ -87,7 +121,8 @@ void Solver::SetDamping(double rate) {
 void Solver::SetShearPeak(double peak_speed) {
   for (size_t e = 0; e < params_.events.size(); ++e) {
     params_.events[e].peak_speed = peak_speed;
-    if (event_done_[e]) ApplyShearEvent(params_, params_.events[e], state_);
+    if (event_done_[e] && params_.events[e].kind == ShearKind::kSetOnce)
+      ApplyShearEvent(params_, params_.events[e], state_);
   }
 }
 
@@ -107,14 +142,20 @@ void Solver::Evaluate(double dt) {
   timer.Lap(kStageColour);
   ColourNormals(params_, pairs_, s);
   timer.Lap(kStageNormals);
-  ApplyContactAngle(pairs_, params_.turned_depth_dx * params_.dx, params_.dx,
-                    params_.curvature_from_walls, s, contact_scratch_, contact_r2_scratch_);
+  FindContactParticles(pairs_, params_.turned_depth_dx * params_.dx, params_.dx, s,
+                       contact_scratch_, turned_scratch_, contact_r2_scratch_);
+  if (params_.AnyWindow()) contact_lines_ = ApplyHysteresis(params_, turned_scratch_, s, held_);
+  ApplyContactAngle(pairs_, params_.curvature_from_walls, contact_scratch_, turned_scratch_, s);
   timer.Lap(kStageAdhesion);
   Curvature(pairs_, params_.curvature_from_walls, s);
   timer.Lap(kStageCurvature);
   SurfaceForce(params_, s);
   const double damping = s.time < params_.damping_until ? params_.damping_rate : 0.0;
   Momentum(params_, kernel_, pairs_, damping, stress_offset_, s, momentum_scratch_);
+  for (size_t e = 0; e < params_.events.size(); ++e)
+    if (params_.events[e].kind == ShearKind::kDrive && event_done_[e])
+      ApplyShearDrive(params_, params_.events[e], s);
+  HoldAlongWalls(held_, s);
   timer.Lap(kStageForces);
 }
 
@@ -160,7 +201,8 @@ std::optional<std::string> Solver::Step(double stop) {
 void Solver::ApplyDueEvents(double tolerance) {
   for (size_t e = 0; e < params_.events.size(); ++e) {
     if (event_done_[e] || state_.time < params_.events[e].time - tolerance) continue;
-    ApplyShearEvent(params_, params_.events[e], state_);
+    if (params_.events[e].kind == ShearKind::kSetOnce)
+      ApplyShearEvent(params_, params_.events[e], state_);
     event_done_[e] = true;
   }
 }

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "contact_hysteresis.h"
 #include "kernel.h"
 #include "momentum.h"
 #include "neighbours.h"
@@ -68,9 +69,17 @@ class Solver {
   const Profile& profile() const { return profile_; }
   StepLimits limits() const { return limits_; }
   double last_dt() const { return last_dt_; }
+  // The contact lines of the last evaluation on walls with a hysteresis window (none without).
+  const std::vector<ContactLine>& contact_lines() const { return contact_lines_; }
+  // Main-phase particles within dx of Params::diagnostics_wall when this solver started (from
+  // time 0 or a restart): what a drop's wall_fraction is measured against (diagnostics.h).
+  int first_layer_main_at_start() const { return first_layer_main_at_start_; }
 
   // Parameters that may change between steps without a reset.
   void SetContactAngle(int side, double degrees);
+  // The hysteresis window of one wall (degrees, receding <= advancing); the static angle is
+  // moved into it if it lies outside.
+  void SetContactWindow(int side, double receding, double advancing);
   void SetSurfaceTension(double sigma);
   void SetDamping(double rate);  // 1/s, from now until time.end
   // A new peak for every shear-flow event: one still to come will use it; one already past
@@ -89,13 +98,16 @@ class Solver {
   State state_;
   PairList pairs_;
   WallReadings wall_readings_;
-  std::vector<int> contact_scratch_;
+  std::vector<int> contact_scratch_, turned_scratch_;
+  std::vector<ContactLine> contact_lines_;  // of the last evaluation, on walls with a window
+  std::vector<Held> held_;                  // the particles pinned contact lines hold
   std::vector<MomentumSide> momentum_scratch_;
   std::vector<double> contact_r2_scratch_;
   std::vector<bool> event_done_;
   Profile profile_;
   StepLimits limits_{};
   double last_dt_ = 0;
+  int first_layer_main_at_start_ = 0;
 };
 
 }  // namespace droplab

@@ -7,11 +7,15 @@
 
 namespace droplab {
 
-double StepLimits::Min() const { return std::min({force, capillary, viscous, acoustic}); }
+double StepLimits::Min() const { return std::min({force, capillary, viscous, acoustic, drag}); }
 
 const char* StepLimits::Limiting() const {
   const double m = Min();
-  return m == force ? "force" : m == capillary ? "capillary" : m == viscous ? "viscous" : "acoustic";
+  return m == force       ? "force"
+         : m == capillary ? "capillary"
+         : m == viscous   ? "viscous"
+         : m == acoustic  ? "acoustic"
+                          : "drag";
 }
 
 StepLimits ComputeStepLimits(const Params& p, const State& s) {
@@ -34,6 +38,10 @@ StepLimits ComputeStepLimits(const Params& p, const State& s) {
                     : kInf;
   l.viscous = nu_max > 0 ? 0.125 * h * h / nu_max : kInf;
   l.acoustic = p.acoustic_cfl * h / (p.sound_speed + v_max);
+  double rate = p.damping_rate;
+  for (const ShearEvent& e : p.events)
+    if (e.kind == ShearKind::kDrive) rate = std::max(rate, e.rate);
+  l.drag = rate > 0 ? 0.5 / rate : kInf;
   return l;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <optional>
 #include <tuple>
 #include <utility>
@@ -30,6 +31,19 @@ std::pair<Vec2, Vec2> ReadingPoints(const Params& p, const State& s, int k) {
   return {probe + shift * t, probe - shift * t};
 }
 
+// How far the reading points of wall particle k can move along the wall as its angle moves in
+// its wall's hysteresis window (contact_hysteresis.h); 0 without one.
+double WindowShift(const Params& p, const State& s, int k) {
+  if (p.wall_colour != WallColourRule::kAlongContactAngle || s.wall_side[k] < 0) return 0;
+  const WallSpec& w = p.walls[s.wall_side[k]];
+  if (!w.HasWindow()) return 0;
+  const auto cot = [](double deg) {
+    return std::abs(1.0 / std::tan(deg * std::numbers::pi / 180));
+  };
+  const double D = (s.pos[s.n_fluid + k] - s.wall_probe[k]).norm();
+  return D * std::max(cot(w.receding()), cot(w.advancing()));
+}
+
 void BuildReadings(const Params& p, const State& s, const NeighbourList& neighbours,
                    WallReadings& r) {
   const int nw = s.n_wall();
@@ -42,8 +56,12 @@ void BuildReadings(const Params& p, const State& s, const NeighbourList& neighbo
   std::vector<std::vector<int>> near(n_points);
 #pragma omp parallel for schedule(dynamic, 32)
   for (int q = 0; q < n_points; ++q) {
-    if (std::isnan(r.points[q].x())) continue;
-    grid.ForEachWithin(s.pos, r.points[q], reach, [&](int j, const Vec2&, double) {
+    // Under a window the points move with the angle every step: the list around the probe then
+    // holds every fluid particle either point can reach.
+    const double shift = WindowShift(p, s, q / 2);
+    if (shift == 0 && std::isnan(r.points[q].x())) continue;
+    const Vec2 centre = shift > 0 ? s.wall_probe[q / 2] : r.points[q];
+    grid.ForEachWithin(s.pos, centre, reach + shift, [&](int j, const Vec2&, double) {
       if (!s.is_wall(j)) near[q].push_back(j);
     });
     std::sort(near[q].begin(), near[q].end());
@@ -64,6 +82,10 @@ void AssignWallColour(const Params& p, const CubicSpline2D& kernel, const Neighb
   const CellGrid& grid = neighbours.grid();
   const int nw = s.n_wall();
   if (readings.built_at_rebuild != neighbours.rebuilds()) BuildReadings(p, s, neighbours, readings);
+  // Under a hysteresis window the angles, and with them the points, change every step.
+  if (p.AnyWindow())
+    for (int k = 0; k < nw; ++k)
+      std::tie(readings.points[2 * k], readings.points[2 * k + 1]) = ReadingPoints(p, s, k);
   const auto colour_at = [&](const Vec2& x) {
     const int f = grid.NearestFluid(s, x);
     return f >= 0 ? s.colour[f] : -1.0;  // -1: no fluid there
@@ -114,8 +136,9 @@ Vec2 TurnToContactAngle(const Vec2& n, const Vec2& nw, double cos_t, double sin_
   return mag * (cos_t * nw + sin_t * (tangential / t));
 }
 
-void ApplyContactAngle(const PairList& pairs, double turned_depth, double dx, bool turn_walls,
-                       State& s, std::vector<int>& contact, std::vector<double>& contact_r2) {
+void FindContactParticles(const PairList& pairs, double turned_depth, double dx, const State& s,
+                          std::vector<int>& contact, std::vector<int>& turned,
+                          std::vector<double>& contact_r2) {
   const int nf = s.n_fluid;
   contact.assign(nf, -1);
   contact_r2.assign(nf, 0.0);
@@ -134,6 +157,17 @@ void ApplyContactAngle(const PairList& pairs, double turned_depth, double dx, bo
       }
     }
   }
+  // The nearest wall particle lies half a spacing behind the wall surface.
+  const double reach = turned_depth + 0.5 * dx;
+  turned.assign(nf, -1);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < nf; ++i)
+    if (contact[i] >= 0 && contact_r2[i] < reach * reach) turned[i] = contact[i];
+}
+
+void ApplyContactAngle(const PairList& pairs, bool turn_walls, const std::vector<int>& contact,
+                       const std::vector<int>& turned, State& s) {
+  const int nf = s.n_fluid;
   // Every particle is turned from its own computed normal, so the order of the two loops below
   // does not matter; walls first reads the contact flags before fluid normals change.
   const int n = turn_walls ? s.size() : nf;
@@ -150,12 +184,10 @@ void ApplyContactAngle(const PairList& pairs, double turned_depth, double dx, bo
     s.normal[i] = TurnToContactAngle(s.normal[i], s.wall_normal[w], s.wall_cos[w], s.wall_sin[w]);
     s.unit_normal[i] = s.normal[i].normalized();
   }
-  // The nearest wall particle lies half a spacing behind the wall surface.
-  const double reach = turned_depth + 0.5 * dx;
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < nf; ++i) {
-    if (contact[i] < 0 || contact_r2[i] >= reach * reach) continue;
-    const int w = contact[i] - nf;
+    if (turned[i] < 0) continue;
+    const int w = turned[i] - nf;
     s.normal[i] = TurnToContactAngle(s.normal[i], s.wall_normal[w], s.wall_cos[w], s.wall_sin[w]);
     s.unit_normal[i] = s.normal[i].normalized();
   }

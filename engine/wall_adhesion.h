@@ -56,11 +56,17 @@ void AssignWallColour(const Params& params, const CubicSpline2D& kernel,
 // (no in-wall direction to turn towards) or zero.
 Vec2 TurnToContactAngle(const Vec2& n, const Vec2& wall_normal, double cos_theta, double sin_theta);
 
-// Rewrites normal and unit_normal of the wall particles that contact-line particles reach (if
-// turn_walls: only the curvature reads them, and only when it sums wall particles), and of the
-// contact-line particles closer than `turned_depth` to the wall surface (METHOD.md: 2h,
-// all of them). `contact`, `contact_r2` (size n_fluid) are scratch, kept by the caller.
-void ApplyContactAngle(const PairList& pairs, double turned_depth, double dx, bool turn_walls,
-                       State& state, std::vector<int>& contact, std::vector<double>& contact_r2);
+// The contact-line particles: for each fluid particle with a reliable normal and a wall
+// particle within the support, the nearest such wall particle in `all` (else -1); in `turned`
+// the same for those closer than `turned_depth` to the wall surface (METHOD.md: 2h, all of
+// them), else -1. `r2` (size n_fluid) is scratch, kept by the caller.
+void FindContactParticles(const PairList& pairs, double turned_depth, double dx, const State& state,
+                          std::vector<int>& all, std::vector<int>& turned, std::vector<double>& r2);
+
+// Rewrites normal and unit_normal of the wall particles that contact-line particles (`all`)
+// reach (if turn_walls: only the curvature reads them, and only when it sums wall particles),
+// and of the `turned` contact-line particles.
+void ApplyContactAngle(const PairList& pairs, bool turn_walls, const std::vector<int>& all,
+                       const std::vector<int>& turned, State& state);
 
 }  // namespace droplab

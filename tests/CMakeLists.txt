@@ -34,7 +34,7 @@ droplab_test(engine_unit_tests engine/kernel_test.cpp engine/cspm_test.cpp engin
 droplab_test(engine_interface_tests engine/curvature_test.cpp engine/still_fluid_test.cpp
   LIBS droplab_case droplab_engine)
 droplab_test(engine_case_tests engine/tank_test.cpp engine/wetting_test.cpp engine/shear_test.cpp
-  engine/free_drop_test.cpp
+  engine/free_drop_test.cpp engine/hysteresis_test.cpp
   LIBS droplab_case droplab_engine)
 droplab_test(case_tests case/case_file_test.cpp case/state_file_test.cpp case/run_test.cpp
   case/run_driver_test.cpp

@@ -347,9 +347,50 @@ void CheckTogether(const std::string& file, const toml::table& root, Params& p) 
     for (const ShearEvent& e : p.events) v_max = std::max(v_max, std::abs(e.peak_speed));
     p.sound_speed = 10 * v_max;
   }
+  if (p.diagnostics == DiagnosticsKind::kDrop && !p.walls[p.diagnostics_wall].present)
+    Fail(file,
+         At(root, "diagnostics.wall") ? At(root, "diagnostics.wall") : At(root, "diagnostics"),
+         "diagnostics.wall",
+         std::string("the drop's wall \"") + kSideNames[p.diagnostics_wall] +
+             "\" is not in the case; expected a side with a [walls." +
+             kSideNames[p.diagnostics_wall] + "] table");
   if (p.diagnostics == DiagnosticsKind::kMeniscus && At(root, "diagnostics.level") == nullptr)
     Fail(file, At(root, "diagnostics"), "diagnostics.level",
          "missing; expected a number (m) for a meniscus");
+}
+
+// Each wall's hysteresis window: its own ends, else the surface's, else its static angle; refused
+// unless receding <= contact angle <= advancing. Messages name the key that was given.
+void CheckWindows(const std::string& file, const toml::table& root, Case& c) {
+  for (int s = 0; s < 4; ++s) {
+    WallSpec& w = c.params.walls[s];
+    const std::string wall = std::string("walls.") + kSideNames[s];
+    const auto key_of = [&](const std::string& name) {
+      return At(root, wall + "." + name) ? wall + "." + name : "surface." + name;
+    };
+    if (std::isnan(w.advancing_angle_deg)) w.advancing_angle_deg = c.advancing_angle_deg;
+    if (std::isnan(w.receding_angle_deg)) w.receding_angle_deg = c.receding_angle_deg;
+    if (!w.present) continue;
+    const std::string adv = key_of("advancing_angle"), rec = key_of("receding_angle"),
+                      angle = key_of("contact_angle");
+    const auto show = [](double v) { return ShowNumber(v) + " deg"; };
+    const std::string window = "the hysteresis window [" + show(w.receding()) + ", " +
+                               show(w.advancing()) + "] of " + wall;
+    const std::string expected = "; expected receding <= contact angle <= advancing";
+    if (!std::isnan(w.receding_angle_deg) && !std::isnan(w.advancing_angle_deg) &&
+        w.receding_angle_deg > w.advancing_angle_deg)
+      Fail(file, At(root, rec), rec,
+           show(w.receding()) + " is above the advancing angle (" + adv + " = " +
+               show(w.advancing()) + ")" + expected);
+    const bool below = w.contact_angle_deg < w.receding();
+    if (below || w.contact_angle_deg > w.advancing()) {
+      // Blame the end that was given; with neither given the window is the angle itself.
+      const std::string key = below ? rec : adv;
+      Fail(file, At(root, key), key,
+           "the contact angle (" + angle + " = " + show(w.contact_angle_deg) + ") lies outside " +
+               window + expected);
+    }
+  }
 }
 
 // Refuses, before anything is allocated, a case that would not fit the memory limit.
@@ -396,6 +437,7 @@ Case LoadCaseText(const std::string& text, const std::string& path,
   c.memory_limit_bytes = DefaultMemoryLimit();
   ReadKeys(path, root, c);
   CheckTogether(path, root, c.params);
+  CheckWindows(path, root, c);
   CheckResources(path, At(root, "limits.memory_gb"), c);
   return c;
 }

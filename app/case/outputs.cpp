@@ -125,6 +125,7 @@ void WriteSummary(const std::string& path, const RunSummary& s) {
     << ",\n  \"equilibrium\": " << JsonObject(s.equilibrium.mean, "  ")
     << ",\n  \"equilibrium_undefined_rows\": " << JsonObject(s.equilibrium.undefined, "  ")
     << ",\n  \"over_run\": " << JsonObject(s.over_run, "  ")
+    << ",\n  \"detached_at\": " << Json(s.detached_at)
     << ",\n  \"reference\": " << JsonObject(s.reference, "  ");
   if (!s.profile.empty()) {
     o << ",\n  \"profile_seconds\": {";

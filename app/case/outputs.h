@@ -5,6 +5,7 @@
 // Rows are flushed as they are written, and summary.json is written to a temporary name and
 // renamed, so whatever a stopped run leaves behind is complete and valid.
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -53,7 +54,10 @@ struct RunSummary {
   Series::Window equilibrium;
   // Measured over the whole run rather than averaged at its end: the period and decay_rate of a
   // free drop's deformation when it starts as an ellipse (engine/oscillation.h).
+  // Drops: contact_drift, the largest distance either contact point moved from where it was in
+  // the first row (m).
   Diagnostics over_run;
+  double detached_at = std::numeric_limits<double>::quiet_NaN();  // s: wall_fraction first 0
   // Wall seconds by solver stage (Profile), then "outside the solver" (outputs, progress);
   // empty unless the run was profiled.
   std::vector<std::pair<std::string, double>> profile;

@@ -159,6 +159,39 @@ std::vector<Key> MakeKeys() {
     };
     add(angle);
   }
+  // The hysteresis window. A slider moved past the other end, or past the static angle, takes
+  // them with it (Solver::SetContactWindow), so a running case always has R <= theta <= A.
+  for (const bool advancing : {true, false}) {
+    const std::string end = advancing ? "advancing" : "receding";
+    Key window = NumberKey(
+        "surface." + end + "_angle", "deg", N::kOptional, Open(0, 180),
+        "the " + end + " angle of every wall, through the main phase: a contact line stays " +
+            "pinned while its angle lies between the receding and the advancing angle, " +
+            (advancing ? "advances at this one" : "recedes at this one") +
+            " (README, Contact-angle hysteresis); walls.SIDE." + end +
+            "_angle overrides it for one wall",
+        nullptr);
+    window.get = [advancing](const Case& c, int) {
+      const WallSpec& w = c.params.walls[c.params.walls[kBottom].present ? kBottom : kLeft];
+      return KeyValue(advancing ? w.advancing() : w.receding());
+    };
+    window.set = [advancing](Case& c, int, const KeyValue& v) {
+      (advancing ? c.advancing_angle_deg : c.receding_angle_deg) = std::get<double>(v);
+    };
+    window.default_text = "surface.contact_angle (no hysteresis)";
+    window.widget =
+        Widget{advancing ? "Advancing angle" : "Receding angle", 1.0f, 179.0f, 1, "%.0f deg"};
+    window.live = [advancing](Solver& s, double v) {
+      for (int side = 0; side < 4; ++side) {
+        const WallSpec& w = s.params().walls[side];
+        if (advancing)
+          s.SetContactWindow(side, std::min(w.receding(), v), v);
+        else
+          s.SetContactWindow(side, v, std::max(w.advancing(), v));
+      }
+    };
+    add(window);
+  }
   add(WithWidget(NumberKey("surface.sigma", "N/m", N::kRequired, Positive(), "interfacial tension",
                            [](Case& c, int) -> double& { return c.params.sigma; }),
                  {"Surface tension", 0.001f, 0.2f, 1, "%.4f N/m"},
@@ -203,6 +236,16 @@ std::vector<Key> MakeKeys() {
                   "static contact angle of this wall, through the main phase",
                   [s](Case& c, int) -> double& { return c.params.walls[s].contact_angle_deg; }),
         "surface.contact_angle"));
+    for (const bool advancing : {true, false}) {
+      const std::string end = advancing ? "advancing" : "receding";
+      add(WithDefault(NumberKey("walls." + side + "." + end + "_angle", "deg", N::kOptional,
+                                Open(0, 180), "the " + end + " angle of this wall",
+                                [s, advancing](Case& c, int) -> double& {
+                                  WallSpec& w = c.params.walls[s];
+                                  return advancing ? w.advancing_angle_deg : w.receding_angle_deg;
+                                }),
+                      "surface." + end + "_angle"));
+    }
   }
 
   add(PhaseKey("fill[].phase",
@@ -260,15 +303,13 @@ std::vector<Key> MakeKeys() {
 
   add(NumberKey("events[].time", "s", N::kRequired, AtLeast(0), "when the event happens",
                 [](Case& c, int e) -> double& { return c.params.events[e].time; }));
-  {
-    Key kind = Basic("events[].kind", KeyType::kString, "",
-                     "\"shear_flow\": set V_x = D y (l - y) on a phase, y from domain.y_min",
-                     N::kRequired);
-    kind.choices = {"shear_flow"};
-    kind.get = [](const Case&, int) { return KeyValue(std::string("shear_flow")); };
-    kind.set = [](Case&, int, const KeyValue&) {};  // the one kind there is
-    add(kind);
-  }
+  add(ChoiceKey<ShearKind>(
+      "events[].kind", N::kRequired, {"shear_flow", "shear_drive"},
+      "\"shear_flow\": at the time, set V_x = D y (l - y) on a phase, y from domain.y_min, once "
+      "(the paper's words); \"shear_drive\": from the time on, pull the phase above "
+      "events[].above towards that profile at events[].rate, holding the flow (README, The "
+      "shear drive)",
+      [](Case& c, int e) -> ShearKind& { return c.params.events[e].kind; }));
   add(PhaseKey("events[].phase", "phase whose particles get the velocity",
                [](Case& c, int e) -> int& { return c.params.events[e].phase; }));
   add(WithWidget(NumberKey("events[].peak_speed", "m/s", N::kRequired, {}, "V_x at y = l / 2",
@@ -277,6 +318,14 @@ std::vector<Key> MakeKeys() {
                  [](Solver& s, double v) { s.SetShearPeak(v); }));
   add(NumberKey("events[].height", "m", N::kRequired, Positive(), "l, the height of the profile",
                 [](Case& c, int e) -> double& { return c.params.events[e].height; }));
+  add(NumberKey("events[].above", "m", N::kOptional, AtLeast(0),
+                "shear_drive: only the phase higher than this above domain.y_min is pulled (keep "
+                "it clear of the drop)",
+                [](Case& c, int e) -> double& { return c.params.events[e].above; }));
+  add(NumberKey("events[].rate", "1/s", N::kOptional, Positive(),
+                "shear_drive: how fast the pulled fluid is brought to the profile (the time step "
+                "is at most 0.5 / rate)",
+                [](Case& c, int e) -> double& { return c.params.events[e].rate; }));
 
   add(WithDefault(
       NumberKey("eos.sound_speed", "m/s", N::kOptional, Positive(),
@@ -324,11 +373,17 @@ std::vector<Key> MakeKeys() {
 
   add(ChoiceKey<DiagnosticsKind>(
       "diagnostics.kind", N::kOptional, {"none", "meniscus", "drop", "free_drop"},
-      "\"meniscus\" (tank: rise_left, rise_right, level_centre), \"drop\" (drop on the bottom "
-      "wall: contact_length, angle_left, angle_right, height, centroid_x, centroid_y), "
+      "\"meniscus\" (tank: rise_left, rise_right, level_centre), \"drop\" (drop on the wall "
+      "diagnostics.wall: contact_length, angle_left, angle_right, height, centroid_x, "
+      "centroid_y, contact_left, contact_right, contact_speed, wall_fraction), "
       "\"free_drop\" (drop away from walls: pressure_jump, deformation, centroid_x, centroid_y, "
       "mean_speed) or \"none\"",
       [](Case& c, int) -> DiagnosticsKind& { return c.params.diagnostics; }));
+  add(ChoiceKey<Side>(
+      "diagnostics.wall", N::kOptional, {"left", "right", "bottom", "top"},
+      "the wall a drop rests on: its diagnostics are measured along it, left and right as seen "
+      "with the picture turned so that this wall is the floor",
+      [](Case& c, int) -> Side& { return c.params.diagnostics_wall; }));
   add(WithDefault(NumberKey("diagnostics.level", "m", N::kOptional, {},
                             "initial interface height the meniscus columns are measured from",
                             [](Case& c, int) -> double& { return c.params.meniscus_level; }),

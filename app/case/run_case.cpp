@@ -98,6 +98,20 @@ void FinishSummary(const RunDriver& driver, const Series& series, double t_start
     summary.over_run.names = {"period", "decay_rate"};
     summary.over_run.values = {o.period, o.decay_rate};
   }
+  if (driver.solver().params().diagnostics == DiagnosticsKind::kDrop) {
+    const Diagnostics& first = series.rows.front();
+    double drift = 0;
+    for (size_t r = 0; r < series.rows.size(); ++r) {
+      for (const char* end : {"contact_left", "contact_right"}) {
+        const double d = std::abs(series.rows[r].Get(end) - first.Get(end));
+        if (std::isfinite(d)) drift = std::max(drift, d);
+      }
+      if (!std::isfinite(summary.detached_at) && series.rows[r].Get("wall_fraction") == 0)
+        summary.detached_at = series.t[r];
+    }
+    summary.over_run.names.push_back("contact_drift");
+    summary.over_run.values.push_back(drift);
+  }
 }
 
 // The stages' seconds over this run (the solver's Profile counts from its construction).

@@ -134,6 +134,66 @@ const std::vector<ValidationRun>& ValidationRuns() {
         r.push_back(run);
       }
     }
+    // Contact-angle hysteresis (README, "Contact-angle hysteresis"). The paper's wetting drop
+    // with a window [40, 70] spreads from its tangent circle and stops at the cap of 70 degrees
+    // (the drag of the wetting runs; the static angle is set to the window's end it should stop
+    // at, so that the reference is that cap). From its state, a window [100, 130] makes it
+    // recede to the cap of 100: under the wetting runs' drag of 1e4 / s the receding drop
+    // rocks, its angle leaves the window again after it first enters, and it stops at 103
+    // degrees, 4 % short, which is the window doing its job on an underdamped drop; 3e4 / s
+    // makes the approach quasi-static. A window [50, 90] around the drop's 70 degrees pins
+    // both contact points; a single static angle of 50 degrees moves them.
+    const std::vector<std::string> drop = {"diagnostics.equilibrium_fraction=0.25"};
+    const auto with = [&](std::vector<std::string> extra) {
+      extra.insert(extra.end(), drop.begin(), drop.end());
+      return extra;
+    };
+    r.push_back({"hysteresis_advancing",
+                 "wetting",
+                 with({"surface.contact_angle=70", "surface.advancing_angle=70",
+                       "surface.receding_angle=40", "damping.rate=1e4", "time.end=0.6e-3"}),
+                 {"contact_length", "height"},
+                 "window [40, 70] deg from the tangent circle, drag 1e4/s, 0.6 ms: stops at the "
+                 "cap of 70"});
+    r.push_back({"hysteresis_receding",
+                 "wetting",
+                 with({"surface.contact_angle=100", "surface.advancing_angle=130",
+                       "surface.receding_angle=100", "damping.rate=3e4", "time.end=2e-3"}),
+                 {"contact_length", "height"},
+                 "from hysteresis_advancing, window [100, 130] deg, drag 3e4/s, to 2 ms: "
+                 "recedes to the cap of 100",
+                 "hysteresis_advancing"});
+    r.push_back({"hysteresis_pinned",
+                 "wetting",
+                 with({"surface.contact_angle=70", "surface.advancing_angle=90",
+                       "surface.receding_angle=50", "damping.rate=1e4", "time.end=1.1e-3"}),
+                 {"contact_drift"},
+                 "from hysteresis_advancing, window [50, 90] deg, drag 1e4/s, 0.5 ms: pinned",
+                 "hysteresis_advancing"});
+    r.push_back({"hysteresis_static_50",
+                 "wetting",
+                 with({"surface.contact_angle=50", "damping.rate=1e4", "time.end=1.1e-3"}),
+                 {"contact_drift"},
+                 "from hysteresis_advancing, one static angle of 50 deg, drag 1e4/s, 0.5 ms: "
+                 "spreads",
+                 "hysteresis_advancing"});
+    // The 60 degree drop on the ceiling and on the left wall (the box turned with it): the
+    // floor's contact length, whichever wall the drop is on.
+    r.push_back({"wetting_60_ceiling",
+                 "wetting",
+                 {"surface.contact_angle=60", "damping.rate=1e4", "time.end=0.6e-3",
+                  "diagnostics.equilibrium_fraction=0.25", "fill.1.centre_y=0.19e-3",
+                  "diagnostics.wall=top"},
+                 {"contact_length", "height", "angle_left", "angle_right"},
+                 "wetting_60 hanging from the top wall"});
+    r.push_back({"wetting_60_left_wall",
+                 "wetting",
+                 {"surface.contact_angle=60", "damping.rate=1e4", "time.end=0.6e-3",
+                  "diagnostics.equilibrium_fraction=0.25", "domain.x_max=0.25e-3",
+                  "domain.y_max=0.51e-3", "fill.0.x_max=0.25e-3", "fill.0.y_max=0.51e-3",
+                  "fill.1.centre_x=0.06e-3", "fill.1.centre_y=0.255e-3", "diagnostics.wall=left"},
+                 {"contact_length", "height", "angle_left", "angle_right"},
+                 "wetting_60 on the left wall, the box turned on its side"});
     // The paper's own wall rules (METHOD.md section 3 as written: the wall copies the colour in
     // front of it, every contact-line particle within 2h is turned, the wall particles' normals
     // take part in the curvature), to show what the defaults change. Not run by the tests.
@@ -158,6 +218,17 @@ const ValidationRun& FindValidationRun(const std::string& name) {
 int RunValidation(const ValidationRun& run, const std::string& cases_dir,
                   const std::string& out_dir, int threads, RunSummary& summary, Series* series) {
   RunOptions opt;
+  if (!run.restart_from.empty()) {
+    RunSummary start;
+    const std::string start_dir = out_dir + "/start";
+    const int code =
+        RunValidation(FindValidationRun(run.restart_from), cases_dir, start_dir, threads, start);
+    if (code != 0) {
+      summary = start;
+      return code;
+    }
+    opt.restart = start_dir + "/state.csv";
+  }
   opt.case_path = cases_dir + "/" + run.case_name + ".toml";
   opt.overrides = run.overrides;
   opt.out_dir = out_dir;

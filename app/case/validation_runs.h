@@ -15,6 +15,9 @@ struct ValidationRun {
   std::vector<std::string> overrides;
   std::vector<std::string> compared;  // diagnostics set against the reference
   std::string why;                    // the set-up, in a sentence
+  // Another validation run whose final state this one starts from (droplab run --restart);
+  // it is run first, into this run's folder's "start" subfolder.
+  std::string restart_from = {};
 };
 
 const std::vector<ValidationRun>& ValidationRuns();

@@ -40,8 +40,10 @@ void PrintCase(const Case& c, const Solver& solver) {
   const StepLimits l = solver.limits();
   std::printf(
       "first time step: %.4g s, set by the %s limit (force %.4g, capillary %.4g, "
-      "viscous %.4g, acoustic %.4g s)\n",
+      "viscous %.4g, acoustic %.4g",
       l.Min(), l.Limiting(), l.force, l.capillary, l.viscous, l.acoustic);
+  if (std::isfinite(l.drag)) std::printf(", drag %.4g", l.drag);
+  std::printf(" s)\n");
   std::printf("steps to time.end = %.6g s: about %.0f at the first step\n", p.t_end,
               std::ceil(p.t_end / l.Min()));
   std::printf("output rows: %.0f (every %.6g s)\n", e.rows, p.output_interval);

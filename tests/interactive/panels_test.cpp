@@ -56,7 +56,8 @@ TEST(Panels, ParameterSlidersComeFromTheTable) {
     EXPECT_TRUE(k.range.Contains(widget.min / widget.scale)) << k.range.Text();
     EXPECT_TRUE(k.range.Contains(widget.max / widget.scale)) << k.range.Text();
   }
-  EXPECT_EQ(sliders, 5);  // contact angle, surface tension, shear peak, damping, spacing
+  // contact angle, advancing and receding angles, surface tension, shear peak, damping, spacing
+  EXPECT_EQ(sliders, 7);
   ImGui::DestroyContext();
 }
 

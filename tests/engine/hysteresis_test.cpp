@@ -1,0 +1,83 @@
+// Contact-angle hysteresis (README, "Contact-angle hysteresis"), as the validation runs set it up
+// (app/case/validation_runs.cpp): the paper's wetting drop stops at the cap of the advancing
+// angle, recedes to the cap of the receding angle, stays pinned inside a window that holds its
+// angle and moves under a single static angle; and a drop measures the same on any wall.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "app/case/case_file.h"
+#include "app/case/run_case.h"
+#include "support/pinned.h"
+#include "support/test_cases.h"
+
+namespace droplab {
+namespace {
+
+constexpr double kDx = 5e-6;
+
+RunSummary Validate(const std::string& name) {
+  const ValidationRun& run = FindValidationRun(name);
+  RunSummary s;
+  EXPECT_EQ(RunValidation(run, test::CasesDir(), test::TempOut(run.name), 0, s), 0) << s.message;
+  return s;
+}
+
+// Measured on 2026-12-17: contact length and height against the caps of 70 and 100 degrees.
+TEST(Hysteresis, AdvancingDropStopsAtTheCapOfTheAdvancingAngle) {
+  test::ExpectValidationRunWithinPinned("hysteresis_advancing",
+                                        {{"contact_length", -0.0032}, {"height", -0.0006}});
+}
+
+TEST(Hysteresis, RecedingDropStopsAtTheCapOfTheRecedingAngle) {
+  test::ExpectValidationRunWithinPinned("hysteresis_receding",
+                                        {{"contact_length", -0.0200}, {"height", -0.0011}});
+}
+
+// The bounds, not pins: pinned, neither contact point moves a spacing in 0.5 ms; under a
+// single angle of 50 degrees (its cap is 53 um longer than the 70 degree one's) each moves more
+// than four.
+TEST(Hysteresis, AWindowAroundTheDropsAnglePinsBothContactPoints) {
+  const RunSummary s = Validate("hysteresis_pinned");
+  const double drift = Measured(s, "contact_drift");
+  RecordProperty("contact_drift", std::to_string(drift));
+  EXPECT_LT(drift, 1.0 * kDx);
+}
+
+TEST(Hysteresis, ASingleStaticAngleMovesThem) {
+  const RunSummary s = Validate("hysteresis_static_50");
+  RecordProperty("contact_drift", std::to_string(Measured(s, "contact_drift")));
+  EXPECT_GT(Measured(s, "contact_drift"), 4.0 * kDx);
+}
+
+// The floor's 60 degree drop (wetting_test.cpp pins its contact length at -0.77 % of the cap):
+// on the ceiling and on the left wall within 1 % of that.
+TEST(Hysteresis, ADropOnTheCeilingOrALeftWallMeasuresAsOnTheFloor) {
+  constexpr double kFloorError = -0.0077;
+  for (const char* name : {"wetting_60_ceiling", "wetting_60_left_wall"}) {
+    const RunSummary s = Validate(name);
+    const double error = Measured(s, "contact_length") / s.reference.Get("contact_length") - 1;
+    RecordProperty(name, std::to_string(error));
+    EXPECT_NEAR(error, kFloorError, 0.01) << name;
+  }
+}
+
+// A window whose ends equal the static angle is no window: the same bytes as none.
+TEST(Hysteresis, AClosedWindowChangesNothing) {
+  const auto run = [](std::vector<std::string> set) {
+    set.push_back("time.end=0.02e-3");
+    Solver solver(LoadCase(test::CasePath("wetting"), set).params);
+    test::RunTo(solver, 0.02e-3);
+    return solver.state();
+  };
+  const State plain = run({});
+  const State closed = run({"surface.advancing_angle=60", "surface.receding_angle=60"});
+  ASSERT_EQ(plain.n_fluid, closed.n_fluid);
+  for (int i = 0; i < plain.n_fluid; ++i) {
+    ASSERT_EQ(plain.pos[i], closed.pos[i]) << i;
+    ASSERT_EQ(plain.vel[i], closed.vel[i]) << i;
+  }
+}
+
+}  // namespace
+}  // namespace droplab
