@@ -53,9 +53,10 @@ struct FillRegion {
 // peak `peak_speed` at y = l / 2.
 // kSetOnce (the paper's words, "then give the water particles a velocity"): at `time`, every
 // particle of `phase` gets that velocity, once.
-// kDrive: from `time` on, the particles of `phase` higher than `above` are pulled towards it,
-// dv_x/dt += rate (V_x(y) - v_x): the flow far from the drop is held by what drives it, as a
-// channel's pressure gradient would, instead of decaying as the drop and the wall slow it.
+// kDrive: the same at `time`, and from then on the particles of `phase` higher than `above` are
+// pulled towards it, dv_x/dt += rate (V_x(y) - v_x): the flow far from the drop is held by what
+// drives it, as a channel's pressure gradient would, instead of decaying as the drop and the
+// wall slow it.
 enum class ShearKind { kSetOnce, kDrive };
 struct ShearEvent {
   double time = 0;

@@ -82,6 +82,9 @@ Solver::Solver(Params params, State initial, bool resume)
     Evaluate(0.0);
     Evaluate(0.0);
   }
+  // An event due at the start (time 0, or a restart at its time) happens now: a step could
+  // not land on it.
+  ApplyDueEvents(0.0);
   limits_ = ComputeStepLimits(params_, state_);
   first_layer_main_at_start_ = FirstLayerMain(params_, state_);
 }
@@ -121,8 +124,7 @@ void Solver::SetDamping(double rate) {
 void Solver::SetShearPeak(double peak_speed) {
   for (size_t e = 0; e < params_.events.size(); ++e) {
     params_.events[e].peak_speed = peak_speed;
-    if (event_done_[e] && params_.events[e].kind == ShearKind::kSetOnce)
-      ApplyShearEvent(params_, params_.events[e], state_);
+    if (event_done_[e]) ApplyShearEvent(params_, params_.events[e], state_);
   }
 }
 
@@ -201,8 +203,7 @@ std::optional<std::string> Solver::Step(double stop) {
 void Solver::ApplyDueEvents(double tolerance) {
   for (size_t e = 0; e < params_.events.size(); ++e) {
     if (event_done_[e] || state_.time < params_.events[e].time - tolerance) continue;
-    if (params_.events[e].kind == ShearKind::kSetOnce)
-      ApplyShearEvent(params_, params_.events[e], state_);
+    ApplyShearEvent(params_, params_.events[e], state_);
     event_done_[e] = true;
   }
 }

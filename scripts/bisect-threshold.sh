@@ -2,8 +2,9 @@
 # Brackets the force at which a pinned drop starts to move, by bisection on one key:
 #   scripts/bisect-threshold.sh OUT CASE KEY LOW HIGH RATIO START_STATE SECONDS [--set K=V]...
 # Each trial restarts CASE from START_STATE (a droplab state.csv) with KEY set, runs SECONDS of
-# simulated time past the state's time, and counts as "moving" when either contact point moved
-# more than half a spacing over the trial's last 40 %. LOW must stay and HIGH must move (both
+# simulated time past the state's time, and counts as "moving" (sliding) when both contact
+# points moved more than half a spacing over the trial's last 40 % (one alone is the drop
+# spreading or leaning into a new shape). LOW must stay and HIGH must move (both
 # are run first); halving in the logarithm stops when HIGH / LOW <= RATIO. Trials go to
 # OUT/KEY=VALUE; prints one line per trial, then "bracket LOW HIGH".
 set -euo pipefail
@@ -27,7 +28,7 @@ moves() {  # moves VALUE [--set K=V]...: runs the trial, prints its line, succee
     END {
       for (k = 2; k <= n; ++k) if (t[k] >= from + 0.6 * span) { a = k; break }
       dl = l[n] - l[a]; dr = r[n] - r[a]; if (dl < 0) dl = -dl; if (dr < 0) dr = -dr
-      moved = (dl > 0.5 * dx || dr > 0.5 * dx)
+      moved = (dl > 0.5 * dx && dr > 0.5 * dx)
       printf "%s = %s: contact points moved %.2f and %.2f spacings over the last 40 %%: %s\n",
              key, value, dl / dx, dr / dx, moved ? "moving" : "pinned"
       exit moved ? 0 : 1

@@ -10,15 +10,17 @@
 #   solver profile           droplab run --profile of each paper case
 #   time to answer           three runs on 1 and 2 threads, by this commit and by the commit
 #                            before the speed work (07953e6, built once under out/speed-base)
+#   hysteresis thresholds    scripts/bisect-threshold.sh on cases/incline.toml (gravity) and
+#                            cases/shear_hysteresis.toml (peak speed)
 #   case-file keys           build/app/droplab keys
 # Each table is replaced between its <!-- NAME:begin --> and <!-- NAME:end --> markers.
 #   scripts/update-tables.sh                  every table
-#   scripts/update-tables.sh --only NAME...   just these (keys accuracy convergence speed profile
-#                                             time_to_answer render_speed recording
-#                                             session_speed)
+#   scripts/update-tables.sh --only NAME...   just these (keys accuracy convergence hysteresis
+#                                             speed profile time_to_answer render_speed
+#                                             recording session_speed)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-tables="keys accuracy convergence speed profile time_to_answer render_speed recording session_speed"
+tables="keys accuracy convergence hysteresis speed profile time_to_answer render_speed recording session_speed"
 only=""
 if [[ ${1:-} == --only ]]; then
   shift
@@ -112,6 +114,48 @@ if [[ -f $vof/drop_t60_n102.csv && -f out/validate/wetting_60_undamped/series.cs
 else
   echo "update-tables.sh: no $vof or undamped runs; assets/images/spreading.png left as it was" >&2
 fi
+fi
+
+# Contact-angle hysteresis: the 2D Furmidge threshold on an incline and the shear drive's
+# critical peak speed, each bracketed by bisection (README, "Contact-angle hysteresis").
+if want hysteresis; then
+h=out/hysteresis
+rm -rf "$h" && mkdir -p "$h"
+build/app/droplab run cases/wetting.toml --set damping.rate=1e4 --out "$h/floor_60" --quiet > /dev/null
+oil=$(sed -n 's/.*"oil": \([0-9]*\).*/\1/p' "$h/floor_60/summary.json")
+g_star=$(awk -v n="$oil" 'BEGIN { pi = atan2(0, -1); c = pi / 180
+  printf "%.6g", 0.050475 * (cos(40 * c) - cos(70 * c)) / (181 * n * 25e-12) }')
+ratio_of() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", a / b }'; }
+low=$(awk -v g="$g_star" 'BEGIN { printf "%.6g", 0.8 * g }')
+high=$(awk -v g="$g_star" 'BEGIN { printf "%.6g", 2 * g }')
+t0=$(date +%s)
+scripts/bisect-threshold.sh "$h/incline" cases/incline.toml gravity.x "$low" "$high" 1.05 \
+  "$h/floor_60/state.csv" 1e-3 | tee "$h/incline.txt"
+incline_s=$(( $(date +%s) - t0 ))
+read -r _ g_lo g_hi < <(grep '^bracket' "$h/incline.txt")
+build/app/droplab run cases/shear_hysteresis.toml --set time.end=0.265e-3 --out "$h/shear_start" --quiet > /dev/null
+t0=$(date +%s)
+scripts/bisect-threshold.sh "$h/shear" cases/shear_hysteresis.toml events.0.peak_speed 0.1 1.32 1.1 \
+  "$h/shear_start/state.csv" 0.135e-3 | tee "$h/shear.txt"
+shear_s=$(( $(date +%s) - t0 ))
+read -r _ v_lo v_hi < <(grep '^bracket' "$h/shear.txt")
+{
+  echo "Measured on $machine, $(date -u +%Y-%m-%d), by \`scripts/update-tables.sh\`"
+  echo "(\`scripts/bisect-threshold.sh\`: each trial restarts the settled drop with one value and"
+  echo "counts as sliding when both contact points moved more than half a spacing over its last"
+  echo "40 %)."
+  echo
+  echo "| threshold | formula | bracket (sliding above) | bracket / formula | trials | wall time (s) |"
+  echo "| --- | --- | --- | --- | --- | --- |"
+  echo "| incline, \`cases/incline.toml\`, window [40, 70] deg, 1 ms a trial: gravity.x (m/s^2) | $g_star | $g_lo to $g_hi | $(ratio_of "$g_lo" "$g_star") to $(ratio_of "$g_hi" "$g_star") | $(grep -c ' = ' "$h/incline.txt") | $incline_s |"
+  echo "| shear drive, \`cases/shear_hysteresis.toml\`, window [50, 70] deg, from 0.265 to 0.4 ms: peak speed (m/s) | | $v_lo to $v_hi | | $(grep -c ' = ' "$h/shear.txt") | $shear_s |"
+  echo
+  echo "The trials, as the script printed them:"
+  echo
+  echo '```'
+  cat "$h/incline.txt" "$h/shear.txt"
+  echo '```'
+} | replace README.md hysteresis
 fi
 
 if want speed; then

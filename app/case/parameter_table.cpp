@@ -306,7 +306,7 @@ std::vector<Key> MakeKeys() {
   add(ChoiceKey<ShearKind>(
       "events[].kind", N::kRequired, {"shear_flow", "shear_drive"},
       "\"shear_flow\": at the time, set V_x = D y (l - y) on a phase, y from domain.y_min, once "
-      "(the paper's words); \"shear_drive\": from the time on, pull the phase above "
+      "(the paper's words); \"shear_drive\": the same, and from then on pull the phase above "
       "events[].above towards that profile at events[].rate, holding the flow (README, The "
       "shear drive)",
       [](Case& c, int e) -> ShearKind& { return c.params.events[e].kind; }));

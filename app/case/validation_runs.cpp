@@ -177,6 +177,19 @@ const std::vector<ValidationRun>& ValidationRuns() {
                  "from hysteresis_advancing, one static angle of 50 deg, drag 1e4/s, 0.5 ms: "
                  "spreads",
                  "hysteresis_advancing"});
+    // The incline (cases/incline.toml, window [40, 70]) from wetting_60's settled drop, at 0.8
+    // and 1.25 times the 2D Furmidge threshold g* = sigma (cos 40 - cos 70) / (|drho| A) =
+    // 1.0558e4 m/s^2 for its 448 oil particles, 1 ms: below it the drop deforms and stops.
+    for (const auto& [name, g] :
+         {std::pair{"incline_0.8", "8446"}, std::pair{"incline_1.25", "13197"}})
+      r.push_back(
+          {name,
+           "incline",
+           {std::string("gravity.x=") + g, "time.end=1.6e-3",
+            "diagnostics.equilibrium_fraction=0.25"},
+           {"contact_drift"},
+           std::string("from wetting_60, gravity.x = ") + g + " m/s^2 along the floor, 1 ms",
+           "wetting_60"});
     // The 60 degree drop on the ceiling and on the left wall (the box turned with it): the
     // floor's contact length, whichever wall the drop is on.
     r.push_back({"wetting_60_ceiling",

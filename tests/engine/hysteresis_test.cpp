@@ -50,6 +50,25 @@ TEST(Hysteresis, ASingleStaticAngleMovesThem) {
   EXPECT_GT(Measured(s, "contact_drift"), 4.0 * kDx);
 }
 
+// 2D Furmidge: at 0.8 times |drho| g A = sigma (cos theta_R - cos theta_A) the drop on the
+// incline deforms and stops: over the last 40 % of its millisecond neither contact point moves
+// half a spacing. (At 1.25 times it should keep moving and does not: README, Contact-angle
+// hysteresis, says by how much the threshold is missed.)
+TEST(Hysteresis, BelowTheFurmidgeThresholdTheDropStops) {
+  const ValidationRun& run = FindValidationRun("incline_0.8");
+  RunSummary s;
+  Series series;
+  ASSERT_EQ(RunValidation(run, test::CasesDir(), test::TempOut(run.name), 0, s, &series), 0);
+  const double t0 = series.t.front(), t1 = series.t.back();
+  size_t from = 0;
+  while (series.t[from] < t0 + 0.6 * (t1 - t0)) ++from;
+  for (const char* end : {"contact_left", "contact_right"}) {
+    const double moved = std::abs(series.rows.back().Get(end) - series.rows[from].Get(end));
+    RecordProperty(end, std::to_string(moved));
+    EXPECT_LT(moved, 0.5 * kDx) << end;
+  }
+}
+
 // The floor's 60 degree drop (wetting_test.cpp pins its contact length at -0.77 % of the cap):
 // on the ceiling and on the left wall within 1 % of that.
 TEST(Hysteresis, ADropOnTheCeilingOrALeftWallMeasuresAsOnTheFloor) {
