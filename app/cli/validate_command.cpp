@@ -56,14 +56,18 @@ int Validate(const ValidateOptions& o) {
       // Against a reference of 0 (a drop at rest has no speed) the error is the value itself.
       // Angles as a difference in degrees, the unit their targets are stated in.
       char error[64];
-      if (ref == 0)
+      if (std::isnan(ref))  // measured for the record, with nothing to compare it with
+        std::snprintf(error, sizeof error, "(no reference)");
+      else if (ref == 0)
         std::snprintf(error, sizeof error, "%+.3g %s", (m - ref) * unit.scale, unit.unit);
       else if (std::string(unit.unit) == "deg")
         std::snprintf(error, sizeof error, "%+.2f deg", (m - ref) * unit.scale);
       else
         std::snprintf(error, sizeof error, "%+.1f %%", 100 * (m - ref) / std::abs(ref));
-      std::snprintf(row, sizeof row, "| %s | %s (%s) | %.4g%s | %.4g | %s |\n", run->name.c_str(),
-                    q.c_str(), unit.unit, m * unit.scale, note, ref * unit.scale, error);
+      char shown_ref[32] = "";
+      if (!std::isnan(ref)) std::snprintf(shown_ref, sizeof shown_ref, "%.4g", ref * unit.scale);
+      std::snprintf(row, sizeof row, "| %s | %s (%s) | %.4g%s | %s | %s |\n", run->name.c_str(),
+                    q.c_str(), unit.unit, m * unit.scale, note, shown_ref, error);
       accuracy += row;
     }
     int particles = 0;

@@ -43,17 +43,22 @@ void Panels::ViewPanel(const EngineStatus& status) {
     ImGui::EndCombo();
   }
   Track("Zoom", zooms[zoom_]);
-  // The contact line: the right end of a drop's base, or where the meniscus meets the left
+  // The contact line: the right end of a drop's base (contact_right), or where the meniscus meets the left
   // wall; a window 16 kernel supports wide with the frame's aspect.
   view_.zoom.reset();
   if (zoom_ == 1) {
     const Params& p = params_;
     const double half_w = 8 * 2 * p.h(), half_h = half_w * view_.height / view_.width;
     Vec2 at(NAN, NAN);
-    if (p.diagnostics == DiagnosticsKind::kDrop)
-      at = Vec2(
-          status.diagnostics.Get("centroid_x") + 0.5 * status.diagnostics.Get("contact_length"),
-          p.domain_min.y());
+    if (p.diagnostics == DiagnosticsKind::kDrop) {
+      // contact_right lies along the drop's wall's axis; the other coordinate is the wall's.
+      const Side w = p.diagnostics_wall;
+      const double along = status.diagnostics.Get("contact_right");
+      if (w == kBottom || w == kTop)
+        at = Vec2(along, w == kBottom ? p.domain_min.y() : p.domain_max.y());
+      else
+        at = Vec2(w == kLeft ? p.domain_min.x() : p.domain_max.x(), along);
+    }
     if (p.diagnostics == DiagnosticsKind::kMeniscus)
       at = Vec2(p.domain_min.x(), p.meniscus_level + status.diagnostics.Get("rise_left"));
     if (at.allFinite())
