@@ -125,10 +125,8 @@ struct Params {
 
   double h() const { return h_over_dx * dx; }
   // The angle a caption or panel shows: the floor's where there is one, else the left wall's.
-  double ShownContactAngle() const {
-    return walls[kBottom].present ? walls[kBottom].contact_angle_deg
-                                  : walls[kLeft].contact_angle_deg;
-  }
+  const WallSpec& ShownWall() const { return walls[walls[kBottom].present ? kBottom : kLeft]; }
+  double ShownContactAngle() const { return ShownWall().contact_angle_deg; }
   bool AnyWindow() const {
     for (const WallSpec& w : walls)
       if (w.HasWindow()) return true;

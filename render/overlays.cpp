@@ -103,6 +103,10 @@ void AddCaption(Canvas& ui, const Font& font, const Snapshot& s, const View& v) 
   if (v.contact_angle_deg > 0) {
     std::snprintf(buf, sizeof buf, "   contact angle %.0f deg", v.contact_angle_deg);
     caption += buf;
+    if (v.advancing_deg > v.receding_deg) {
+      std::snprintf(buf, sizeof buf, " (window %.0f-%.0f)", v.receding_deg, v.advancing_deg);
+      caption += buf;
+    }
   }
   caption += std::string("   ") + kColourModeNames[static_cast<int>(v.mode)];
   ui.Text(font, caption, 8, 20, {240, 240, 240});

@@ -26,6 +26,8 @@ struct View {
   std::optional<WorldRect> zoom;  // default: the whole domain with its walls
   std::string case_name;          // for the caption
   double contact_angle_deg = 0;   // for the caption; 0 leaves it out
+  // The hysteresis window [receding, advancing] for the caption; equal ends leave it out.
+  double receding_deg = 0, advancing_deg = 0;
   // Curvature colour range, +-1/m; 0 means +-1 / (10 dx), a radius of ten particles.
   double curvature_range = 0;
   double density_range = 0.01;  // +- this relative density error

@@ -172,7 +172,7 @@ std::vector<Key> MakeKeys() {
             "_angle overrides it for one wall",
         nullptr);
     window.get = [advancing](const Case& c, int) {
-      const WallSpec& w = c.params.walls[c.params.walls[kBottom].present ? kBottom : kLeft];
+      const WallSpec& w = c.params.ShownWall();
       return KeyValue(advancing ? w.advancing() : w.receding());
     };
     window.set = [advancing](Case& c, int, const KeyValue& v) {

@@ -51,6 +51,8 @@ View ParseView(const RecordOptions& o, const Case& c) {
   view.height = o.height;
   view.case_name = c.name;
   view.contact_angle_deg = c.params.ShownContactAngle();
+  view.receding_deg = c.params.ShownWall().receding();
+  view.advancing_deg = c.params.ShownWall().advancing();
   return view;
 }
 

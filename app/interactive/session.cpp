@@ -454,6 +454,8 @@ class Session {
     snapshot_ = engine_->LatestSnapshot();
     const Params p = engine_->CurrentParams();
     view_.contact_angle_deg = p.ShownContactAngle();
+    view_.receding_deg = p.ShownWall().receding();
+    view_.advancing_deg = p.ShownWall().advancing();
     frame_ = renderer_->Render(snapshot_, view_,
                                panels_->show_panels() ? ImGui::GetDrawData() : nullptr);
     ++frames_;
