@@ -6,26 +6,12 @@
 #include <numbers>
 #include <tuple>
 
+#include "wall_frame.h"
+
 namespace droplab {
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
-
-int AlongAxis(int side) { return (side == kBottom || side == kTop) ? 0 : 1; }
-
-// The distance from the surface of wall `side` into the fluid.
-double FromWall(const Params& p, int side, const Vec2& x) {
-  switch (side) {
-    case kBottom:
-      return x.y() - p.domain_min.y();
-    case kTop:
-      return p.domain_max.y() - x.y();
-    case kLeft:
-      return x.x() - p.domain_min.x();
-    default:
-      return p.domain_max.x() - x.x();
-  }
-}
 
 // The angle, through the main phase, at which the interface beyond the wall's reach meets the
 // wall: the angle a drop's diagnostics fit (diagnostics.h), read near the line. Each particle
@@ -41,19 +27,20 @@ double FromWall(const Params& p, int side, const Vec2& x) {
 double ArcAngle(const Params& p, const State& s, int side, double at, const Vec2& direction,
                 const Vec2& wall_normal) {
   const double h = p.h(), dx = p.dx;
-  const int a = AlongAxis(side);
+  const WallFrame f = FrameOf(p, side);
+  const int a = f.along();
   double sum = 0, weight = 0;
   for (int i = 0; i < s.n_fluid; ++i) {
     if (!s.reliable[i] || std::abs(s.cbar[i] - 0.5) > 0.25) continue;
     const Vec2& x = s.pos[i];
-    const double v = FromWall(p, side, x);
+    const double v = f.Distance(x);
     if (v < 2 * h + 2 * dx || v > 2 * h + 14 * dx || std::abs(x[a] - at) > 16 * dx) continue;
     const Vec2& n = s.normal[i];
     const double mag = n.norm();
     if (!(mag > 0) || n.dot(direction) < 0.5 * mag) continue;
     const Vec2 on_level = x + (0.5 - s.cbar[i]) / (mag * mag) * n;
     const double cos_theta =
-        n.dot(wall_normal) / mag - s.curvature[i] * FromWall(p, side, on_level);
+        n.dot(wall_normal) / mag - s.curvature[i] * f.Distance(on_level);
     sum += mag * cos_theta;
     weight += mag;
   }
@@ -74,7 +61,7 @@ std::vector<ContactLine> ApplyHysteresis(const Params& p, const std::vector<int>
     if (contact[i] < 0) continue;
     const int side = s.wall_side[contact[i] - nf];
     if (side < 0 || !p.walls[side].HasWindow()) continue;
-    on_wall.emplace_back(side, s.pos[i][AlongAxis(side)], i);
+    on_wall.emplace_back(side, s.pos[i][1 - AcrossAxis(side)], i);
   }
   std::sort(on_wall.begin(), on_wall.end());
 
@@ -109,8 +96,9 @@ std::vector<ContactLine> ApplyHysteresis(const Params& p, const std::vector<int>
   for (int i = 0; i < nf; ++i) {
     for (const ContactLine& line : lines) {
       if (!line.pinned) continue;
-      const double along = s.pos[i][AlongAxis(line.side)];
-      if (FromWall(p, line.side, s.pos[i]) < 2 * p.dx && along > line.lo - p.dx &&
+      const WallFrame f = FrameOf(p, line.side);
+      const double along = s.pos[i][f.along()];
+      if (f.Distance(s.pos[i]) < 2 * p.dx && along > line.lo - p.dx &&
           along < line.hi + p.dx) {
         held.push_back({i, line.side});
         break;
@@ -124,7 +112,7 @@ std::vector<ContactLine> ApplyHysteresis(const Params& p, const std::vector<int>
     const int side = s.wall_side[k];
     if (side < 0 || !p.walls[side].HasWindow()) continue;
     double deg = p.walls[side].contact_angle_deg;
-    const double x = s.pos[nf + k][AlongAxis(side)];
+    const double x = s.pos[nf + k][1 - AcrossAxis(side)];
     for (const ContactLine& line : lines)
       if (line.side == side && x > line.lo - reach && x < line.hi + reach) deg = line.imposed_deg;
     s.wall_cos[k] = std::cos(deg * kDegToRad);
@@ -135,7 +123,7 @@ std::vector<ContactLine> ApplyHysteresis(const Params& p, const std::vector<int>
 
 void HoldAlongWalls(const std::vector<Held>& held, State& s) {
   for (const auto& [i, side] : held) {
-    const int across = 1 - AlongAxis(side);
+    const int across = AcrossAxis(side);
     Vec2 nw = Vec2::Zero();
     nw[across] = 1;
     s.vel[i] = s.vel[i].dot(nw) * nw;

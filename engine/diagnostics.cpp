@@ -8,6 +8,7 @@
 
 #include "colour_fit.h"
 #include "reference.h"
+#include "wall_frame.h"
 
 namespace droplab {
 namespace {
@@ -34,39 +35,6 @@ double LevelAt(const Solver& s, double x) {
 struct Extent {
   double lo = kNaN, hi = kNaN;
 };
-
-// A wall the drop diagnostics measure along: the axis across it (0: x, 1: y), the coordinate of
-// its surface, the sign that points from it into the fluid, and the sign of "right" along it as
-// seen with the picture turned so that the wall is the floor (bottom +x, top -x, left -y,
-// right +y).
-struct WallFrame {
-  int across = 1;
-  double surface = 0;
-  double inward = 1;
-  double rightward = 1;
-  int along() const { return 1 - across; }
-  double Distance(const Vec2& q) const { return inward * (q[across] - surface); }
-  bool Within(const Vec2& q, double d) const {
-    return inward > 0 ? q[across] < surface + d : q[across] > surface - d;
-  }
-  double U(const Vec2& q) const { return rightward * q[along()]; }  // "left" is smaller
-  Vec2 At(double along_coord, double across_coord) const {
-    Vec2 q;
-    q[along()] = along_coord;
-    q[across] = across_coord;
-    return q;
-  }
-};
-
-WallFrame FrameOf(const Params& p, Side side) {
-  WallFrame f;
-  f.across = (side == kBottom || side == kTop) ? 1 : 0;
-  const bool low = side == kBottom || side == kLeft;
-  f.surface = low ? p.domain_min[f.across] : p.domain_max[f.across];
-  f.inward = low ? 1.0 : -1.0;
-  f.rightward = (side == kBottom || side == kRight) ? 1.0 : -1.0;
-  return f;
-}
 
 // The longest run of cbar >= 0.5 along the line parallel to the wall at `across_coord`, ends
 // interpolated, as coordinates along the wall's axis (lo < hi).

@@ -11,6 +11,7 @@
 #include "surface_tension.h"
 #include "wall_adhesion.h"
 #include "wall_boundary.h"
+#include "wall_frame.h"
 
 namespace droplab {
 namespace {
@@ -32,15 +33,10 @@ class StageTimer {
 };
 
 int FirstLayerMain(const Params& p, const State& s) {
-  const Side side = p.diagnostics_wall;
-  const int axis = (side == kBottom || side == kTop) ? 1 : 0;
-  const bool low = side == kBottom || side == kLeft;
+  const WallFrame f = FrameOf(p, p.diagnostics_wall);
   int n = 0;
-  for (int i = 0; i < s.n_fluid; ++i) {
-    if (s.phase[i] != p.main_phase) continue;
-    const double x = s.pos[i][axis];
-    if (low ? x < p.domain_min[axis] + p.dx : x > p.domain_max[axis] - p.dx) ++n;
-  }
+  for (int i = 0; i < s.n_fluid; ++i)
+    if (s.phase[i] == p.main_phase && f.Within(s.pos[i], p.dx)) ++n;
   return n;
 }
 
