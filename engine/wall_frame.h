@@ -4,10 +4,10 @@
 
 namespace droplab {
 
-// A wall as the drop diagnostics and the hysteresis model measure along it: the axis across it (0: x, 1: y), the coordinate of
-// its surface, the sign that points from it into the fluid, and the sign of "right" along it as
-// seen with the picture turned so that the wall is the floor (bottom +x, top -x, left -y,
-// right +y).
+// A wall as the drop diagnostics and the hysteresis model measure along it: the axis across it
+// (0: x, 1: y), the coordinate of its surface, the sign that points from it into the fluid, and
+// the sign of "right" along it as seen with the picture turned so that the wall is the floor
+// (bottom +x, top -x, left -y, right +y).
 struct WallFrame {
   int across = 1;
   double surface = 0;
