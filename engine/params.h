@@ -127,6 +127,19 @@ struct Params {
   // The angle a caption or panel shows: the floor's where there is one, else the left wall's.
   const WallSpec& ShownWall() const { return walls[walls[kBottom].present ? kBottom : kLeft]; }
   double ShownContactAngle() const { return ShownWall().contact_angle_deg; }
+  // Whether the walls that exist differ in their static angle or window: the Parameters panel
+  // then gives each wall its own sliders instead of one for all.
+  bool WallsDiffer() const {
+    const WallSpec* first = nullptr;
+    for (const WallSpec& w : walls) {
+      if (!w.present) continue;
+      if (first && (w.contact_angle_deg != first->contact_angle_deg ||
+                    w.advancing() != first->advancing() || w.receding() != first->receding()))
+        return true;
+      if (!first) first = &w;
+    }
+    return false;
+  }
   bool AnyWindow() const {
     for (const WallSpec& w : walls)
       if (w.HasWindow()) return true;

@@ -1,5 +1,6 @@
 #include "app/case/parameter_table.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -88,6 +89,16 @@ Key PhaseKey(std::string path, std::string meaning, std::function<int&(Case&, in
   return k;
 }
 
+// Moves one end of a wall's window on a running simulation; moved past the other end, it takes
+// that end with it (Solver::SetContactWindow keeps the static angle inside).
+void MoveWindowEnd(Solver& s, int side, bool advancing, double v) {
+  const WallSpec& w = s.params().walls[side];
+  if (advancing)
+    s.SetContactWindow(side, std::min(w.receding(), v), v);
+  else
+    s.SetContactWindow(side, v, std::max(w.advancing(), v));
+}
+
 Key WithDefault(Key k, std::string text) {
   k.default_text = std::move(text);
   return k;
@@ -157,6 +168,7 @@ std::vector<Key> MakeKeys() {
     angle.live = [](Solver& s, double v) {
       for (int side = 0; side < 4; ++side) s.SetContactAngle(side, v);
     };
+    angle.shown = [](const Params& p) { return !p.WallsDiffer(); };
     add(angle);
   }
   // The hysteresis window. A slider moved past the other end, or past the static angle, takes
@@ -182,14 +194,9 @@ std::vector<Key> MakeKeys() {
     window.widget =
         Widget{advancing ? "Advancing angle" : "Receding angle", 1.0f, 179.0f, 1, "%.0f deg"};
     window.live = [advancing](Solver& s, double v) {
-      for (int side = 0; side < 4; ++side) {
-        const WallSpec& w = s.params().walls[side];
-        if (advancing)
-          s.SetContactWindow(side, std::min(w.receding(), v), v);
-        else
-          s.SetContactWindow(side, v, std::max(w.advancing(), v));
-      }
+      for (int side = 0; side < 4; ++side) MoveWindowEnd(s, side, advancing, v);
     };
+    window.shown = [](const Params& p) { return !p.WallsDiffer(); };
     add(window);
   }
   add(WithWidget(NumberKey("surface.sigma", "N/m", N::kRequired, Positive(), "interfacial tension",
@@ -231,20 +238,41 @@ std::vector<Key> MakeKeys() {
     };
     layers.default_text = "required if the wall exists";
     add(layers);
-    add(WithDefault(
+    // Where the walls differ, the panel shows these sliders for each wall instead of the
+    // surface.* ones for all.
+    std::string shown_side = side;
+    shown_side[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(shown_side[0])));
+    const auto this_wall = [s](const Params& p) { return p.walls[s].present && p.WallsDiffer(); };
+    Key angle = WithDefault(
         NumberKey("walls." + side + ".contact_angle", "deg", N::kOptional, Open(0, 180),
                   "static contact angle of this wall, through the main phase",
                   [s](Case& c, int) -> double& { return c.params.walls[s].contact_angle_deg; }),
-        "surface.contact_angle"));
+        "surface.contact_angle");
+    angle.widget = Widget{shown_side + " wall angle", 1.0f, 179.0f, 1, "%.0f deg"};
+    angle.live = [s](Solver& solver, double v) { solver.SetContactAngle(s, v); };
+    angle.shown = this_wall;
+    add(angle);
     for (const bool advancing : {true, false}) {
       const std::string end = advancing ? "advancing" : "receding";
-      add(WithDefault(NumberKey("walls." + side + "." + end + "_angle", "deg", N::kOptional,
+      Key window =
+          WithDefault(NumberKey("walls." + side + "." + end + "_angle", "deg", N::kOptional,
                                 Open(0, 180), "the " + end + " angle of this wall",
                                 [s, advancing](Case& c, int) -> double& {
                                   WallSpec& w = c.params.walls[s];
                                   return advancing ? w.advancing_angle_deg : w.receding_angle_deg;
                                 }),
-                      "surface." + end + "_angle"));
+                      "surface." + end + "_angle");
+      // The panel starts at the window's end, the static angle where the case sets none.
+      window.get = [s, advancing](const Case& c, int) {
+        const WallSpec& w = c.params.walls[s];
+        return KeyValue(advancing ? w.advancing() : w.receding());
+      };
+      window.widget = Widget{shown_side + " wall " + end, 1.0f, 179.0f, 1, "%.0f deg"};
+      window.live = [s, advancing](Solver& solver, double v) {
+        MoveWindowEnd(solver, s, advancing, v);
+      };
+      window.shown = this_wall;
+      add(window);
     }
   }
 

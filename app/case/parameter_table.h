@@ -76,6 +76,8 @@ struct Key {
   // needs the case built again from time 0.
   std::function<void(Solver&, double)> live;
   std::optional<Widget> widget;  // shown in the Parameters panel
+  // When the widget is shown, for the case as loaded; empty: always.
+  std::function<bool(const Params&)> shown;
 
   std::string DefaultText() const;  // "required", the default value, or default_text
   std::string array() const;        // "fill" for "fill[].radius", else ""

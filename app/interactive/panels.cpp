@@ -176,7 +176,7 @@ void Panels::ParametersPanel() {
   BeginWindow("Parameters", false);
   ImGui::PushItemWidth(240);
   for (const Key& k : CaseKeys())
-    if (k.widget) ParameterSlider(k);
+    if (k.widget && (!k.shown || k.shown(params_))) ParameterSlider(k);
   ImGui::PopItemWidth();
   EndWindow(false);
 }

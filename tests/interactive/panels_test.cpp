@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include <cstdio>
+#include <map>
 
 #include "app/case/case_file.h"
 #include "app/case/parameter_table.h"
@@ -41,7 +42,7 @@ TEST(Panels, ParameterSlidersComeFromTheTable) {
 
   int sliders = 0;
   for (const Key& k : CaseKeys()) {
-    if (!k.widget) continue;
+    if (!k.widget || (k.shown && !k.shown(c.params))) continue;
     ++sliders;
     SCOPED_TRACE(k.path);
     const Widget& widget = *k.widget;
@@ -59,6 +60,63 @@ TEST(Panels, ParameterSlidersComeFromTheTable) {
   // contact angle, advancing and receding angles, surface tension, shear peak, damping, spacing
   EXPECT_EQ(sliders, 7);
   ImGui::DestroyContext();
+}
+
+// Draws the panels once for a case and returns the labels of the widgets shown.
+std::map<std::string, WidgetInfo> DrawnWidgets(const Case& c, EngineThread& engine) {
+  View view;
+  Panels panels(engine, view);
+  panels.ResetTo(c.path, {}, c.params);
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;
+  io.DisplaySize = ImVec2(1280, 720);
+  unsigned char* pixels = nullptr;
+  int w = 0, h = 0;
+  io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
+  ImGui::NewFrame();
+  panels.Draw(engine.Status(), Diagnostics{});
+  ImGui::Render();
+  std::map<std::string, WidgetInfo> shown = panels.widgets();
+  ImGui::DestroyContext();
+  return shown;
+}
+
+// A tank whose side walls differ from its floor gets sliders per wall, each starting at that
+// wall's value and moving that wall only; the ones for every wall are not shown then.
+TEST(Panels, WallsThatDifferGetTheirOwnSliders) {
+  const Case c = LoadCase(test::CasePath("tank"),
+                          {"walls.left.contact_angle=45", "walls.right.contact_angle=45",
+                           "walls.bottom.contact_angle=90", "walls.top.contact_angle=90",
+                           "walls.left.advancing_angle=60"});
+  EngineThread engine(c.params, /*start_paused=*/true);
+  const std::map<std::string, WidgetInfo> shown = DrawnWidgets(c, engine);
+  EXPECT_EQ(shown.count("Contact angle"), 0u);
+  EXPECT_EQ(shown.count("Advancing angle"), 0u);
+  for (const char* side : {"Left", "Right", "Bottom", "Top"})
+    for (const char* what : {" wall angle", " wall advancing", " wall receding"})
+      EXPECT_EQ(shown.count(std::string(side) + what), 1u) << side << what;
+  EXPECT_EQ(shown.at("Left wall angle").value, "45");
+  EXPECT_EQ(shown.at("Left wall advancing").value, "60");
+  EXPECT_EQ(shown.at("Left wall receding").value, "45");  // no receding end: the static angle
+  EXPECT_EQ(shown.at("Bottom wall angle").value, "90");
+
+  engine.Send({"walls.left.receding_angle", 30});
+  engine.Send({"walls.bottom.contact_angle", 100});
+  engine.WaitIdle();
+  const Params p = engine.CurrentParams();
+  EXPECT_EQ(p.walls[kLeft].receding(), 30);
+  EXPECT_EQ(p.walls[kLeft].advancing(), 60);
+  EXPECT_EQ(p.walls[kRight].receding(), 45);
+  EXPECT_EQ(p.walls[kBottom].contact_angle_deg, 100);
+  EXPECT_EQ(p.walls[kTop].contact_angle_deg, 90);
+
+  // Alike walls show the sliders for all, and none per wall.
+  const Case alike = LoadCase(test::CasePath("tank"));
+  EngineThread alike_engine(alike.params, /*start_paused=*/true);
+  const std::map<std::string, WidgetInfo> one = DrawnWidgets(alike, alike_engine);
+  EXPECT_EQ(one.count("Contact angle"), 1u);
+  EXPECT_EQ(one.count("Left wall angle"), 0u);
 }
 
 TEST(Panels, OnlyLiveKeysReachTheRunningEngine) {
