@@ -55,3 +55,9 @@ droplab_test(render_tests render/renderer_test.cpp render/video_test.cpp
   PkgConfig::AVUTIL)
 # Golden frames (golden/README.md): the sessions replayed and compared with the PNGs.
 droplab_test(golden_tests golden/golden_test.cpp LIBS droplab_cli)
+
+# VTK output read back by VTK's own reader, from Debian's python3-vtk9 (test.sh installs it):
+# Debian's python, not whichever python3 comes first on PATH.
+add_test(NAME Vtk.ReadBackWithVtk COMMAND /usr/bin/python3
+  ${CMAKE_CURRENT_SOURCE_DIR}/case/vtk_read_back.py $<TARGET_FILE:droplab>
+  ${PROJECT_SOURCE_DIR}/cases/wetting.toml ${CMAKE_CURRENT_BINARY_DIR})

@@ -420,6 +420,12 @@ std::vector<Key> MakeKeys() {
                 "last part of the run averaged into summary.json's equilibrium",
                 [](Case& c, int) -> double& { return c.params.equilibrium_fraction; }));
 
+  add(BoolKey("output.vtk",
+              "also write, at every row of series.csv, the particles as vtk/particles_NNNNNN.vtp "
+              "and the collection particles.pvd in the output folder, for ParaView (README, "
+              "Output files); droplab run --vtk does the same",
+              [](Case& c) -> bool& { return c.vtk; }));
+
   {
     Key memory = Basic("limits.memory_gb", KeyType::kNumber, "GB",
                        "a case whose particles and neighbour lists are estimated to need more is "

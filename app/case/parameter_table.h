@@ -23,6 +23,7 @@ struct Case {
   std::string name;  // file name without folder and extension
   Params params;
   double memory_limit_bytes = 0;  // limits.memory_gb: a case estimated above it is refused
+  bool vtk = false;               // output.vtk: VTK files at every output row (vtk_file.h)
   // surface.advancing_angle, surface.receding_angle: the window of every wall that gives none of
   // its own (NaN: its static angle); the loader copies them into Params::walls.
   double advancing_angle_deg = std::numeric_limits<double>::quiet_NaN();

@@ -13,6 +13,7 @@
 #include "app/case/outputs.h"
 #include "app/case/run_driver.h"
 #include "app/case/state_file.h"
+#include "app/case/vtk_file.h"
 #include "engine/diagnostics.h"
 #include "engine/oscillation.h"
 #include "engine/reference.h"
@@ -25,6 +26,7 @@ struct Prepared {
   Case c;
   std::unique_ptr<Solver> solver;
   std::string out;
+  std::unique_ptr<VtkSeries> vtk;
 };
 
 // Everything that can be refused is checked here, before the first file is written.
@@ -47,6 +49,7 @@ Prepared Prepare(const RunOptions& opt) {
   std::error_code ec;
   std::filesystem::create_directories(r.out, ec);
   if (ec) throw InputError(r.out + ": cannot create the output folder: " + ec.message());
+  if (opt.vtk || r.c.vtk) r.vtk = std::make_unique<VtkSeries>(r.out);
   return r;
 }
 
@@ -169,6 +172,15 @@ int RunCase(const RunOptions& opt, RunSummary* summary_out, Series* series_out) 
   const auto record = [&] {
     Diagnostics d = Measure(solver);
     writer->Write(s.time, d);
+    if (run.vtk) {
+      try {
+        run.vtk->Add(s);
+      } catch (const std::exception& e) {  // a full disk: the run goes on, without VTK
+        std::fprintf(stderr, "droplab: warning: VTK output stopped at t = %g s: %s\n", s.time,
+                     e.what());
+        run.vtk.reset();
+      }
+    }
     series.t.push_back(s.time);
     series.rows.push_back(std::move(d));
   };
@@ -212,6 +224,7 @@ int RunCase(const RunOptions& opt, RunSummary* summary_out, Series* series_out) 
                status == RunStatus::kInterrupted ? ", interrupted" : "");
   std::printf("%s/series.csv\n%s/summary.json\n%s/state.csv\n", out.c_str(), out.c_str(),
               out.c_str());
+  if (run.vtk) std::printf("%s\n", run.vtk->collection_path().c_str());
   return ExitCode(status);
 }
 

@@ -16,6 +16,7 @@ struct RunOptions {
   std::string restart;
   bool progress = true;  // progress, the closing line and the paths written; off: silent
   bool profile = false;  // the seconds of each solver stage, to summary.json and stderr
+  bool vtk = false;      // VTK files at every output row (vtk_file.h), as output.vtk = true
 };
 
 // Exit codes: 0 done, 1 bad input (nothing written), 3 the run blew up, 130 interrupted.

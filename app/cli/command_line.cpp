@@ -117,7 +117,9 @@ struct Commands {
 
 void DeclareRun(CLI::App& app, Commands& c) {
   CLI::App& s = *app.add_subcommand(
-      "run", "run a case file to time.end; writes DIR/series.csv, summary.json and state.csv");
+      "run",
+      "run a case file to time.end; writes DIR/series.csv, summary.json and state.csv (and VTK "
+      "files with --vtk)");
   s.add_option("CASE", c.run.case_path, "case file (cases/*.toml)")->required();
   AddSet(s, c.run.overrides);
   s.add_option("--out", c.run.out_dir, "output folder")->default_str("out/<case name>");
@@ -130,6 +132,9 @@ void DeclareRun(CLI::App& app, Commands& c) {
       "no progress, closing line or list of files written");
   s.add_flag("--profile", c.run.profile,
              "the wall seconds of each solver stage, to stderr and summary.json");
+  s.add_flag("--vtk", c.run.vtk,
+             "also write DIR/vtk/particles_NNNNNN.vtp at every output row and DIR/particles.pvd "
+             "for ParaView (the key output.vtk)");
 }
 
 void DeclareRecord(CLI::App& app, Commands& c) {
