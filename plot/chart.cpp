@@ -54,6 +54,13 @@ void WriteChartPng(const Chart& c, const std::string& path) {
       }
   if (!(x1 >= x0)) throw std::runtime_error(path + ": no curve has a finite point to plot");
   if (x1 == x0) x1 = x0 + 1;
+  // Dots at the ends would be cut in half by the frame.
+  for (const Curve& k : c.curves)
+    if (k.markers) {
+      const double margin = 0.03 * (x1 - x0);
+      x0 -= margin, x1 += margin;
+      break;
+    }
   if (y1 == y0) y1 = y0 + 1;
   const double pad = 0.05 * (y1 - y0);
   y0 -= pad, y1 += pad;
@@ -126,18 +133,47 @@ void WriteChartPng(const Chart& c, const std::string& path) {
       pen = true;
     }
     cairo_stroke(cr);
+    if (curve.markers)
+      for (size_t i = 0; i < std::min(curve.x.size(), curve.y.size()); ++i)
+        if (std::isfinite(curve.x[i]) && std::isfinite(curve.y[i])) {
+          cairo_arc(cr, px(curve.x[i]), py(curve.y[i]), 4, 0, 2 * M_PI);
+          cairo_fill(cr);
+        }
   }
   cairo_restore(cr);
   cairo_set_font_size(cr, 13);
-  for (size_t k = 0; k < c.curves.size(); ++k) {
+  // Bottom right, where curves that rise and settle leave room; wide enough for the longest
+  // label. Curves without a label are left out.
+  double widest = 0;
+  int rows = 0;
+  for (const Curve& k : c.curves) {
+    if (k.label.empty()) continue;
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, k.label.c_str(), &e);
+    widest = std::max(widest, e.x_advance);
+    ++rows;
+  }
+  const double x = right - std::max(240.0, widest + 50);
+  if (rows > 0) {  // on a pale box, so that curves passing under it do not cross the text
+    const double y_top = bottom - 14 - 18 * (rows - 1) - 11;
+    cairo_set_dash(cr, nullptr, 0, 0);
+    cairo_rectangle(cr, x - 8, y_top, right - x, bottom - 3 - y_top);
+    cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, 0.8, 0.8, 0.8);
+    cairo_set_line_width(cr, 1);
+    cairo_stroke(cr);
+  }
+  for (size_t k = 0, row = 0; k < c.curves.size(); ++k) {
+    if (c.curves[k].label.empty()) continue;
     const Rgb& col = kColours[c.curves[k].colour % std::size(kColours)];
-    // Bottom right: where curves that rise and settle leave room.
-    const double y = bottom - 14 - 18 * (c.curves.size() - 1 - k), x = right - 240;
+    const double y = bottom - 14 - 18 * (rows - 1 - static_cast<int>(row++));
     cairo_set_source_rgb(cr, col.r, col.g, col.b);
     cairo_set_line_width(cr, 2);
     const double dash[] = {8, 5};
     cairo_set_dash(cr, dash, c.curves[k].dashed ? 2 : 0, 0);
     cairo_move_to(cr, x, y), cairo_line_to(cr, x + 30, y), cairo_stroke(cr);
+    if (c.curves[k].markers) cairo_arc(cr, x + 15, y, 4, 0, 2 * M_PI), cairo_fill(cr);
     cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
     text(c.curves[k].label, x + 38, y, 0, 0.5);
   }

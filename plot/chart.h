@@ -10,6 +10,7 @@ struct Curve {
   std::string label;
   std::vector<double> x, y;  // the same length; non-finite points break the line
   bool dashed = false;
+  bool markers = false;  // a dot at each point (a sweep's runs), as well as the line
   int colour = 0;  // index into the palette (Okabe-Ito, six colours)
 };
 

@@ -37,7 +37,7 @@ droplab_test(engine_case_tests engine/tank_test.cpp engine/wetting_test.cpp engi
   engine/free_drop_test.cpp engine/hysteresis_test.cpp
   LIBS droplab_case droplab_engine)
 droplab_test(case_tests case/case_file_test.cpp case/state_file_test.cpp case/run_test.cpp
-  case/run_driver_test.cpp
+  case/run_driver_test.cpp case/sweep_plan_test.cpp
   LIBS droplab_case droplab_engine)
 
 droplab_test(interactive_tests interactive/session_script_test.cpp interactive/panels_test.cpp
@@ -45,7 +45,7 @@ droplab_test(interactive_tests interactive/session_script_test.cpp interactive/p
   LIBS droplab_interactive droplab_test_movie PkgConfig::STB)
 
 droplab_test(cli_tests cli/check_test.cpp cli/record_test.cpp cli/compare_test.cpp cli/help_test.cpp
-  cli/interrupt_test.cpp cli/plot_test.cpp LIBS droplab_cli droplab_test_movie PkgConfig::STB)
+  cli/interrupt_test.cpp cli/plot_test.cpp cli/sweep_test.cpp LIBS droplab_cli droplab_test_movie PkgConfig::STB)
 # The interrupt tests run the real program in a child process.
 target_compile_definitions(cli_tests PRIVATE DROPLAB_BIN="$<TARGET_FILE:droplab>")
 add_dependencies(cli_tests droplab)
@@ -61,3 +61,8 @@ droplab_test(golden_tests golden/golden_test.cpp LIBS droplab_cli)
 add_test(NAME Vtk.ReadBackWithVtk COMMAND /usr/bin/python3
   ${CMAKE_CURRENT_SOURCE_DIR}/case/vtk_read_back.py $<TARGET_FILE:droplab>
   ${PROJECT_SOURCE_DIR}/cases/wetting.toml ${CMAKE_CURRENT_BINARY_DIR})
+
+# droplab sweep --slurm through a one-node Slurm started by the test (scripts/slurm-local.sh;
+# test.sh installs munge and slurm-wlm).
+add_test(NAME Sweep.ThroughAOneNodeSlurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/slurm_sweep_test.sh
+  $<TARGET_FILE:droplab> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})

@@ -14,8 +14,9 @@
 #include "app/case/validation_runs.h"
 #include "app/cli/check_command.h"
 #include "app/cli/compare_command.h"
-#include "app/cli/record_command.h"
 #include "app/cli/plot_command.h"
+#include "app/cli/record_command.h"
+#include "app/cli/sweep_command.h"
 #include "app/cli/validate_command.h"
 #include "app/interactive/session.h"
 #include "render/view.h"
@@ -112,6 +113,7 @@ struct Commands {
   ValidateOptions validate;
   CheckOptions check;
   PlotOptions plot;
+  SweepOptions sweep;
   std::string zoom;
 };
 
@@ -206,8 +208,14 @@ void DeclareCompare(CLI::App& app, Commands& c) {
 void DeclarePlot(CLI::App& app, Commands& c) {
   PlotOptions& o = c.plot;
   CLI::App& s = *app.add_subcommand(
-      "plot", "draw columns of CSV files (series.csv and the like) as a line chart, to a PNG");
-  s.add_option("OUT", o.out, "the PNG to write")->required();
+      "plot",
+      "draw columns of CSV files (series.csv and the like) as a line chart, to a PNG; or the "
+      "figures of a sweep's folder");
+  s.add_option("OUT", o.out,
+               "the PNG to write, or a sweep's folder (droplab sweep --out), whose figures go "
+               "to DIR/plots/")
+      ->type_name("OUT.png|DIR")
+      ->required();
   s.add_option("--curve", o.curves,
                "a solid curve: LABEL=FILE:XCOL:YCOL, columns named by the file's header row; "
                "repeatable")
@@ -224,7 +232,17 @@ void DeclarePlot(CLI::App& app, Commands& c) {
       ->capture_default_str();
   s.add_option("--y-scale", o.y_scale, "y values are multiplied by this (1e3: m to mm)")
       ->capture_default_str();
-  s.add_option("--size", o.size, "WxH in pixels")->capture_default_str();
+  s.add_option("--size", o.size, "WxH in pixels")->default_str("800x480; 1280x720 for a sweep");
+  s.add_option("--x", o.x,
+               "a sweep's folder: plot against this swept key, or t (time, from each run's "
+               "series.csv)")
+      ->default_str("each swept key with several values, and t");
+  s.add_option("--y", o.y, "a sweep's folder: this quantity of sweep.csv")
+      ->type_name("DIAGNOSTIC")
+      ->default_str("each one with a reference");
+  s.add_option("--out", o.figure, "a sweep's folder: write the one figure chosen here")
+      ->type_name("FILE.png")
+      ->default_str("DIR/plots/Y_vs_X.png");
 }
 
 void DeclareValidate(CLI::App& app, Commands& c) {
@@ -239,6 +257,48 @@ void DeclareValidate(CLI::App& app, Commands& c) {
   s.add_option("--out", o.out, "output folder, one subfolder a run")->capture_default_str();
   AddSet(s, o.overrides);
   AddThreads(s, o.threads);
+}
+
+void DeclareSweep(CLI::App& app, Commands& c) {
+  SweepOptions& o = c.sweep;
+  CLI::App& s = *app.add_subcommand(
+      "sweep",
+      "run a case for every combination of values of some keys, each run in its own folder, "
+      "and collect them in DIR/sweep.csv (README, Studies)");
+  s.add_option("CASE", o.case_path, "case file (cases/*.toml)");
+  s.add_option("--set", o.sets,
+               "a key and its values: KEY=a,b,c or KEY=start:stop:step (stop included); "
+               "several make every combination; repeatable")
+      ->type_name("KEY=LIST")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  s.add_option("--jobs", o.jobs, "runs at a time on this machine")
+      ->capture_default_str()
+      ->check(WholeNumber(1, 256));
+  s.add_option("--threads", o.threads, "OpenMP threads of each run")
+      ->default_str("the cores over --jobs; 1 with --slurm")
+      ->check(WholeNumber(1, 1024));
+  s.add_option("--out", o.out, "the sweep's folder: one subfolder a run, named by its values")
+      ->default_str("out/sweep-<case name>");
+  s.add_flag("--slurm", o.slurm,
+             "submit the runs as a Slurm job array (sbatch) instead of running them here");
+  s.add_option("--partition", o.partition, "--slurm: the partition to submit to");
+  s.add_option("--time", o.time_limit, "--slurm: each task's time limit")
+      ->type_name("HH:MM:SS")
+      ->check(CLI::Validator(
+          [](std::string& v) -> std::string {
+            int h = 0, m = 0, sec = 0;
+            char tail = 0;
+            if (std::sscanf(v.c_str(), "%d:%d:%d%c", &h, &m, &sec, &tail) != 3 || h < 0 || m < 0 ||
+                m > 59 || sec < 0 || sec > 59)
+              return "expected HH:MM:SS, got " + v;
+            return "";
+          },
+          ""));
+  s.add_option("--collect", o.collect,
+               "only build DIR/sweep.csv from what the runs of the sweep in DIR wrote (after "
+               "--slurm)")
+      ->type_name("DIR");
 }
 
 void DeclareCheck(CLI::App& app, Commands& c) {
@@ -268,6 +328,7 @@ int Dispatch(const std::string& command, Commands& c) {
   if (command == "validate") return Validate(c.validate);
   if (command == "check") return Check(c.check);
   if (command == "plot") return Plot(c.plot);
+  if (command == "sweep") return Sweep(c.sweep);
   std::fputs(CaseKeysMarkdown().c_str(), stdout);  // keys
   return 0;
 }
@@ -286,6 +347,7 @@ int Main(int argc, char** argv) {
   DeclareValidate(app, c);
   DeclareCheck(app, c);
   DeclarePlot(app, c);
+  DeclareSweep(app, c);
   app.add_subcommand("keys", "print every case-file key as a Markdown table");
   std::string commands;
   bool known = false;

@@ -3,10 +3,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "app/cli/sweep_plots.h"
 #include "plot/chart.h"
 
 namespace droplab {
@@ -64,14 +66,34 @@ Curve ReadCurve(const std::string& spec, bool dashed, double x_scale, double y_s
 }  // namespace
 
 int Plot(const PlotOptions& o) {
+  const auto size = [&](int& w, int& h) {
+    if (std::sscanf(o.size.c_str(), "%dx%d", &w, &h) != 2 || w < 200 || h < 150 || w > 8192 ||
+        h > 8192)
+      throw std::runtime_error("--size " + o.size + ": expected WxH from 200x150 to 8192x8192");
+  };
+  if (std::filesystem::is_directory(o.out)) {
+    SweepPlotOptions sweep{o.out, o.x, o.y, o.figure};
+    try {
+      if (!o.size.empty()) size(sweep.width, sweep.height);
+      if (!o.curves.empty() || !o.dashed.empty())
+        throw std::runtime_error(o.out +
+                                 " is a sweep's folder: --curve and --dashed are for "
+                                 "a PNG's name");
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "droplab plot: %s\n", e.what());
+      return 1;
+    }
+    return PlotSweep(sweep);
+  }
   try {
+    if (!o.x.empty() || !o.y.empty() || !o.figure.empty())
+      throw std::runtime_error("--x, --y and --out are for a sweep's folder, and " + o.out +
+                               " is none");
     Chart chart;
     chart.title = o.title;
     chart.x_label = o.x_label;
     chart.y_label = o.y_label;
-    if (std::sscanf(o.size.c_str(), "%dx%d", &chart.width, &chart.height) != 2 ||
-        chart.width < 200 || chart.height < 150 || chart.width > 8192 || chart.height > 8192)
-      throw std::runtime_error("--size " + o.size + ": expected WxH from 200x150 to 8192x8192");
+    if (!o.size.empty()) size(chart.width, chart.height);
     // The k-th dashed curve takes the k-th solid curve's colour: a second opinion on it.
     for (size_t k = 0; k < o.curves.size(); ++k) {
       chart.curves.push_back(ReadCurve(o.curves[k], false, o.x_scale, o.y_scale));

@@ -2,6 +2,7 @@
 // curves in their colours; unreadable input refused with the file, line or column named.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -75,6 +76,52 @@ TEST(Plot, RefusesWhatItCannotRead) {
     EXPECT_NE(r.err.find(c.says), std::string::npos) << r.err;
   }
   EXPECT_FALSE(fs::exists(out));
+}
+
+// A sweep's folder (a real one of three short wetting runs, kept under tests/cli/) drawn as one
+// figure: the same pixels as its golden (tests/golden/plots, made by scripts/update-goldens.sh),
+// with the measured curve and its dots in blue inside the axes.
+TEST(Plot, DrawsASweepAsItsGolden) {
+  const std::string source = std::getenv("DROPLAB_SOURCE_DIR");
+  const fs::path d = Folder();
+  const std::string out = (d / "sweep.png").string();
+  ASSERT_EQ(RunPlot({source + "/tests/cli/sweep_fixture", "--x", "surface.contact_angle", "--y",
+                     "contact_length", "--out", out, "--size", "640x360"}),
+            0);
+  Image im, golden;
+  std::string error;
+  ASSERT_TRUE(ReadPng(out, im, &error)) << error;
+  ASSERT_TRUE(ReadPng(source + "/tests/golden/plots/sweep_contact_length.png", golden, &error))
+      << error;
+  EXPECT_EQ(im.width, 640);
+  EXPECT_EQ(im.height, 360);
+  EXPECT_GT(CountNear(im, 0, 114, 178), 500);  // the curves and their dots, not a blank frame
+  EXPECT_TRUE(im.rgba == golden.rgba)
+      << "differs from its golden: droplab compare " << source
+      << "/tests/golden/plots/sweep_contact_length.png " << out << " --diff diff.png";
+}
+
+TEST(Plot, RefusesWhatASweepCannotGive) {
+  const std::string source = std::getenv("DROPLAB_SOURCE_DIR");
+  const std::string sweep = source + "/tests/cli/sweep_fixture";
+  const fs::path d = Folder();
+  const struct {
+    std::vector<std::string> args;
+    std::string says;
+  } cases[] = {
+      {{sweep, "--x", "surface.sigma"}, "not a swept key"},
+      {{sweep, "--y", "no_such"}, "--y no_such: no such quantity"},
+      {{sweep, "--out", (d / "one.png").string()},
+       "--out names one figure, and these options make 8"},
+      {{sweep, "--curve", "a=b:c:d"}, "--curve and --dashed are for a PNG"},
+      {{d.string()}, "not a sweep's folder"},
+      {{(d / "chart.png").string(), "--x", "t"}, "--x, --y and --out are for a sweep's folder"},
+  };
+  for (const auto& c : cases) {
+    const test::Captured r = test::Capture([&] { return RunPlot(c.args); });
+    EXPECT_EQ(r.code, 1) << c.says;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << r.err;
+  }
 }
 
 }  // namespace
