@@ -12,15 +12,16 @@
 #                            before the speed work (07953e6, built once under out/speed-base)
 #   hysteresis thresholds    scripts/bisect-threshold.sh on cases/incline.toml (gravity) and
 #                            cases/shear_hysteresis.toml (peak speed)
+#   studies                  cases/studies/*.sh with --jobs 2, and their figures
 #   case-file keys           build/app/droplab keys
 # Each table is replaced between its <!-- NAME:begin --> and <!-- NAME:end --> markers.
 #   scripts/update-tables.sh                  every table
 #   scripts/update-tables.sh --only NAME...   just these (keys accuracy convergence hysteresis
 #                                             speed profile time_to_answer render_speed
-#                                             recording session_speed)
+#                                             recording session_speed studies)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-tables="keys accuracy convergence hysteresis speed profile time_to_answer render_speed recording session_speed"
+tables="keys accuracy convergence hysteresis speed profile time_to_answer render_speed recording session_speed studies"
 only=""
 if [[ ${1:-} == --only ]]; then
   shift
@@ -345,5 +346,38 @@ if want session_speed; then
     session_speed_row "droplab session bench/wetting.session" < out/session_speed/wetting.session.txt
     session_speed_row "droplab session cases/sessions/teaching.session" < out/session_speed/teaching.session.txt
   } | replace README.md session_speed
+fi
+# The paper's sweeps (cases/studies/): the figures to assets/images/studies/, and how long each
+# sweep took with --jobs 2, with its largest error against the analytic answers.
+if want studies; then
+  rm -rf out/studies && mkdir -p out/studies assets/images/studies
+  study_row() {  # study_row NAME QUANTITY SECONDS: runs, wall time, the worst error in %
+    awk -F, -v q="$2" -v name="$1" -v secs="$3" '
+      NR == 1 { for (k = 1; k <= NF; ++k) { if ($k == q) m = k; if ($k == q "_reference") r = k;
+                                              if ($k == "status") st = k } next }
+      { ++runs; done += $st == "done"
+        if ($r != 0) { e = 100 * ($m - $r) / ($r < 0 ? -$r : $r); if (e < 0) e = -e
+                       if (e > worst) { worst = e; at = $1 } } }
+      END { printf "| `cases/studies/%s.sh` | %d (%d done) | %s | %.1f %% (at %s deg) |\n",
+                   name, runs, done, secs, worst, at }' "out/studies/$1/sweep.csv"
+  }
+  t0=$(date +%s); JOBS=2 cases/studies/tank_angles.sh out/studies/tank_angles > /dev/null
+  tank_s=$(( $(date +%s) - t0 ))
+  t0=$(date +%s); JOBS=2 cases/studies/drop_angles.sh out/studies/drop_angles > /dev/null
+  drop_s=$(( $(date +%s) - t0 ))
+  cp out/studies/tank_angles/plots/rise_left_vs_surface.contact_angle.png assets/images/studies/tank_rise.png
+  cp out/studies/tank_angles/plots/rise_left_vs_time.png assets/images/studies/tank_rise_time.png
+  cp out/studies/drop_angles/plots/contact_length_vs_time.png assets/images/studies/drop_contact_length_time.png
+  cp out/studies/drop_angles/plots/contact_length_vs_surface.contact_angle.png assets/images/studies/drop_contact_length.png
+  cp out/studies/drop_angles/plots/angle_left_vs_surface.contact_angle.png assets/images/studies/drop_angle.png
+  {
+    echo "Measured on $machine, $(date -u +%Y-%m-%d), by \`scripts/update-tables.sh\`, each"
+    echo "sweep with \`--jobs 2\` (two runs at a time, one thread each)."
+    echo
+    echo "| study | runs | wall time (s) | largest error against the analytic answer |"
+    echo "| --- | --- | --- | --- |"
+    study_row tank_angles rise_left "$tank_s"
+    study_row drop_angles contact_length "$drop_s"
+  } | replace README.md studies
 fi
 echo "tables updated" >&2
