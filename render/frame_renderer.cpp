@@ -44,7 +44,7 @@ WorldRect DomainWithWalls(const Snapshot& s) {
 Camera FitCamera(const Snapshot& snap, const View& view) {
   const WorldRect r = view.zoom ? *view.zoom : DomainWithWalls(snap);
   const double top = view.overlays[kOverlayCaption] ? kCaptionMargin : 0;
-  const double right = IsScalar(view.mode) ? kBarMargin : 0;
+  const double right = IsScalar(view.mode) ? kBarMargin + view.bar_inset : 0;
   const double aw = std::max(1.0, view.width - right), ah = std::max(1.0, view.height - top);
   Camera c;
   c.ppm = std::min(aw / (r.x1 - r.x0), ah / (r.y1 - r.y0));
@@ -134,6 +134,7 @@ std::unique_ptr<FrameRenderer> FrameRenderer::Create(int width, int height, std:
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glEnable(GL_PROGRAM_POINT_SIZE);
+  GlContext::Release();
   return r;
 }
 
@@ -210,6 +211,7 @@ Frame FrameRenderer::Render(const Snapshot& s, const View& v, const ImDrawData* 
   f.height = v.height;
   f.time = s.time;
   f.rgba = m.gl->Read();
+  GlContext::Release();
   return f;
 }
 

@@ -39,6 +39,8 @@ bool GlContext::MakeCurrent() {
   return true;
 }
 
+void GlContext::Release() { OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0); }
+
 const std::vector<std::uint8_t>& GlContext::Read() {
   glFinish();  // OSMesa fills the client buffer only here
   return pixels_;

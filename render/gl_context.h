@@ -19,6 +19,9 @@ class GlContext {
   GlContext& operator=(const GlContext&) = delete;
 
   bool MakeCurrent();
+  // Leaves no OSMesa context current on this thread: a window's own GL context (GLX, the same
+  // Mesa underneath, sharing its dispatch) can then be made current without tripping on ours.
+  static void Release();
   // Finishes drawing and returns the pixels, RGBA, rows top to bottom.
   const std::vector<std::uint8_t>& Read();
   int width() const { return width_; }

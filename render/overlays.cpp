@@ -58,6 +58,10 @@ void AddVelocity(Canvas& canvas, const FieldSampler& field, const Snapshot& s, c
   for (int i = 0; i < s.n_fluid; ++i) v_max = std::max(v_max, s.vel[i].norm());
   for (double y = r.y0 + 0.5 * spacing; y < r.y1 && v_max > 0; y += spacing)
     for (double x = r.x0 + 0.5 * spacing; x < r.x1; x += spacing) {
+      // The fluid's arrows only: a point in a wall would show the wall's no-slip velocity.
+      if (x < s.domain_min.x() || x > s.domain_max.x() || y < s.domain_min.y() ||
+          y > s.domain_max.y())
+        continue;
       Vec2 u;
       if (!field.Velocity({x, y}, u)) continue;
       const Vec2 a = cam.ToPixel({x, y});
@@ -80,7 +84,8 @@ void AddOverlays(Canvas& canvas, const Snapshot& s, const View& v, const Camera&
 }
 
 void AddColourBar(Canvas& ui, const Font& font, const View& v, const ColourScale& scale) {
-  const double x0 = v.width - kBarMargin + 16, x1 = x0 + 16;
+  const double right = v.width - v.bar_inset;
+  const double x0 = right - kBarMargin + 16, x1 = x0 + 16;
   const double y0 = 0.2 * v.height, y1 = 0.8 * v.height;
   constexpr int kSteps = 128;
   for (int k = 0; k < kSteps; ++k) {
@@ -92,7 +97,8 @@ void AddColourBar(Canvas& ui, const Font& font, const View& v, const ColourScale
   ui.Text(font, Format(scale.hi), x1 + 6, y0 + 5, text);
   ui.Text(font, Format(0.5 * (scale.lo + scale.hi)), x1 + 6, 0.5 * (y0 + y1) + 5, text);
   ui.Text(font, Format(scale.lo), x1 + 6, y1 + 5, text);
-  ui.Text(font, scale.label, std::max(0.0f, v.width - font.Width(scale.label) - 6.0f), y0 - 12,
+  ui.Text(font, scale.label,
+          std::max(0.0f, static_cast<float>(right) - font.Width(scale.label) - 6.0f), y0 - 12,
           text);
 }
 
@@ -100,7 +106,23 @@ void AddCaption(Canvas& ui, const Font& font, const Snapshot& s, const View& v) 
   char buf[160];
   std::snprintf(buf, sizeof buf, "%s   t = %.4f ms", v.case_name.c_str(), s.time * 1e3);
   std::string caption = buf;
-  if (v.contact_angle_deg > 0) {
+  if (v.walls_differ) {
+    // Each wall its own: "left 45, right 45, bottom 90 (window 80-100), top 90".
+    static const char* kNames[] = {"left", "right", "bottom", "top"};
+    std::string walls;
+    for (int side = 0; side < 4; ++side) {
+      if (!(v.wall_angle_deg[side] > 0)) continue;
+      std::snprintf(buf, sizeof buf, "%s%s %.0f", walls.empty() ? "" : ", ", kNames[side],
+                    v.wall_angle_deg[side]);
+      walls += buf;
+      if (v.wall_advancing_deg[side] > v.wall_receding_deg[side]) {
+        std::snprintf(buf, sizeof buf, " (window %.0f-%.0f)", v.wall_receding_deg[side],
+                      v.wall_advancing_deg[side]);
+        walls += buf;
+      }
+    }
+    caption += "   walls " + walls + " deg";
+  } else if (v.contact_angle_deg > 0) {
     std::snprintf(buf, sizeof buf, "   contact angle %.0f deg", v.contact_angle_deg);
     caption += buf;
     if (v.advancing_deg > v.receding_deg) {

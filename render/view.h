@@ -31,6 +31,12 @@ struct View {
   // Curvature colour range, +-1/m; 0 means +-1 / (10 dx), a radius of ten particles.
   double curvature_range = 0;
   double density_range = 0.01;  // +- this relative density error
+  // Pixels at the right edge that panels cover: the colour bar goes left of them.
+  int bar_inset = 0;
+  // Each wall's static angle and window for the caption, by Side, where the walls differ
+  // (empty: the one angle above is every wall's); NaN for a side without a wall.
+  std::array<double, 4> wall_angle_deg{}, wall_receding_deg{}, wall_advancing_deg{};
+  bool walls_differ = false;
 };
 
 bool ParseColourMode(const std::string& name, ColourMode& mode);

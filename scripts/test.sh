@@ -11,8 +11,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$(date +%s)
 phase() { echo "test.sh: $1 ($(( $(date +%s) - start )) s so far)" >&2; }
-# What only the tests need: VTK's Python reader for the VTK files, a one-node Slurm.
-scripts/install-packages.sh python3-vtk9 munge slurm-wlm
+# What only the tests need: VTK's Python reader for the VTK files, a one-node Slurm, an X
+# server for the window (xvfb-run) and xwd to read it back.
+scripts/install-packages.sh python3-vtk9 munge slurm-wlm xvfb xauth x11-apps
 scripts/setup.sh
 phase "ThreadSanitizer"
 scripts/tsan.sh

@@ -66,3 +66,10 @@ add_test(NAME Vtk.ReadBackWithVtk COMMAND /usr/bin/python3
 # test.sh installs munge and slurm-wlm).
 add_test(NAME Sweep.ThroughAOneNodeSlurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/slurm_sweep_test.sh
   $<TARGET_FILE:droplab> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+
+# droplab gui in a window of an X server of its own (xvfb-run; test.sh installs xvfb, xauth and
+# x11-apps for xwd): the window's session frames against droplab session's, and the window as
+# the X server shows it.
+add_test(NAME Gui.WindowUnderXvfb COMMAND xvfb-run -a -s "-screen 0 1600x900x24"
+  ${CMAKE_CURRENT_SOURCE_DIR}/gui/window_test.sh $<TARGET_FILE:droplab> ${PROJECT_SOURCE_DIR}
+  ${CMAKE_CURRENT_BINARY_DIR})

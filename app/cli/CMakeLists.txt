@@ -5,4 +5,4 @@ add_library(droplab_cli STATIC command_line.cpp record_command.cpp compare_comma
   sweep_plots.cpp)
 target_include_directories(droplab_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(droplab_cli PRIVATE CLI11::CLI11 PUBLIC droplab_interactive droplab_case droplab_engine
-  droplab_render droplab_video droplab_plot)
+  droplab_render droplab_video droplab_plot droplab_gui)

@@ -18,6 +18,7 @@
 #include "app/cli/record_command.h"
 #include "app/cli/sweep_command.h"
 #include "app/cli/validate_command.h"
+#include "app/gui/gui.h"
 #include "app/interactive/session.h"
 #include "render/view.h"
 
@@ -114,6 +115,7 @@ struct Commands {
   CheckOptions check;
   PlotOptions plot;
   SweepOptions sweep;
+  GuiOptions gui;
   std::string zoom;
 };
 
@@ -183,6 +185,22 @@ void DeclareSession(CLI::App& app, Commands& c) {
   AddSize(s, o.width, o.height, 2, true);
   s.add_option("--out", o.out, "folder for the files the script writes")->capture_default_str();
   AddSet(s, o.overrides);
+}
+
+void DeclareGui(CLI::App& app, Commands& c) {
+  GuiOptions& o = c.gui;
+  CLI::App& s = *app.add_subcommand(
+      "gui", "the application in a window: panels, mouse and keys (README, The window)");
+  s.add_option("CASE", o.case_path, "case file (cases/*.toml)")->default_str("cases/wetting.toml");
+  AddSize(s, o.width, o.height, 2, true);
+  s.add_flag("--fullscreen", o.fullscreen, "fill the primary screen");
+  AddSet(s, o.overrides);
+  s.add_option("--session", o.session,
+               "run this session script in the window, in lock-step as droplab session does "
+               "(the same frames)")
+      ->type_name("SCRIPT");
+  s.add_option("--out", o.out, "--session: folder for the files the script writes")
+      ->capture_default_str();
 }
 
 void DeclareCompare(CLI::App& app, Commands& c) {
@@ -324,6 +342,7 @@ int Dispatch(const std::string& command, Commands& c) {
     return Record(c.record);
   }
   if (command == "session") return RunSession(c.session);
+  if (command == "gui") return RunGui(c.gui);
   if (command == "compare") return Compare(c.compare);
   if (command == "validate") return Validate(c.validate);
   if (command == "check") return Check(c.check);
@@ -343,6 +362,7 @@ int Main(int argc, char** argv) {
   DeclareRun(app, c);
   DeclareRecord(app, c);
   DeclareSession(app, c);
+  DeclareGui(app, c);
   DeclareCompare(app, c);
   DeclareValidate(app, c);
   DeclareCheck(app, c);

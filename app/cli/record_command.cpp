@@ -11,6 +11,7 @@
 #include "app/case/case_file.h"
 #include "app/case/input_error.h"
 #include "app/case/run_driver.h"
+#include "app/interactive/caption.h"
 #include "app/interactive/snapshot_queue.h"
 #include "engine/snapshot.h"
 #include "engine/solver.h"
@@ -50,9 +51,7 @@ View ParseView(const RecordOptions& o, const Case& c) {
   view.width = o.width;
   view.height = o.height;
   view.case_name = c.name;
-  view.contact_angle_deg = c.params.ShownContactAngle();
-  view.receding_deg = c.params.ShownWall().receding();
-  view.advancing_deg = c.params.ShownWall().advancing();
+  SetCaption(view, c.params);
   return view;
 }
 

@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "app/interactive/panels.h"
+#include "render/overlays.h"
 
 namespace droplab {
 namespace {
@@ -34,36 +35,18 @@ void Panels::ViewPanel(const EngineStatus& status) {
     ImGui::EndCombo();
   }
   Track("Mode", kColourModeNames[static_cast<int>(view_.mode)]);
-  const char* zooms[] = {"whole domain", "contact line"};
+  const char* zooms[] = {"whole domain", "contact line", "custom"};
   if (ImGui::BeginCombo("Zoom", zooms[zoom_])) {
-    for (int k = 0; k < 2; ++k) {
+    for (int k = 0; k < (custom_zoom_ ? 3 : 2); ++k) {
       if (ImGui::Selectable(zooms[k], zoom_ == k)) zoom_ = k;
       Track(zooms[k], zooms[k]);
     }
     ImGui::EndCombo();
   }
   Track("Zoom", zooms[zoom_]);
-  // The contact line: the right end of a drop's base (contact_right), or where the meniscus meets the left
-  // wall; a window 16 kernel supports wide with the frame's aspect.
   view_.zoom.reset();
-  if (zoom_ == 1) {
-    const Params& p = params_;
-    const double half_w = 8 * 2 * p.h(), half_h = half_w * view_.height / view_.width;
-    Vec2 at(NAN, NAN);
-    if (p.diagnostics == DiagnosticsKind::kDrop) {
-      // contact_right lies along the drop's wall's axis; the other coordinate is the wall's.
-      const Side w = p.diagnostics_wall;
-      const double along = status.diagnostics.Get("contact_right");
-      if (w == kBottom || w == kTop)
-        at = Vec2(along, w == kBottom ? p.domain_min.y() : p.domain_max.y());
-      else
-        at = Vec2(w == kLeft ? p.domain_min.x() : p.domain_max.x(), along);
-    }
-    if (p.diagnostics == DiagnosticsKind::kMeniscus)
-      at = Vec2(p.domain_min.x(), p.meniscus_level + status.diagnostics.Get("rise_left"));
-    if (at.allFinite())
-      view_.zoom = WorldRect{at.x() - half_w, at.y() - half_h, at.x() + half_w, at.y() + half_h};
-  }
+  if (zoom_ == 1) view_.zoom = ContactLineZoom(status);
+  if (zoom_ == 2) view_.zoom = custom_zoom_;
   for (int k = 0; k < kOverlayCount; ++k) {
     const std::string label = Capitalised(kOverlayNames[k]);
     if (k % 3) ImGui::SameLine();
@@ -77,6 +60,43 @@ void Panels::ViewPanel(const EngineStatus& status) {
   ImGui::Checkbox("Speed", &show_speed_);
   Track("Speed", OnOff(show_speed_));
   EndWindow(false);
+}
+
+// The contact line: the right end of a drop's base (contact_right), or where the meniscus
+// meets the left wall; a window 16 kernel supports along the wall, as deep across it as the
+// frame's drawing area allows at that width, and with the wall's particles (and a spacing) at
+// its edge, so that the fluid above the line fills it rather than the inside of the wall.
+std::optional<WorldRect> Panels::ContactLineZoom(const EngineStatus& status) const {
+  const Params& p = params_;
+  const double top = view_.overlays[kOverlayCaption] ? kCaptionMargin : 0;
+  const double right = IsScalar(view_.mode) ? kBarMargin + view_.bar_inset : 0;
+  const double aspect = std::max(1.0, view_.height - top) / std::max(1.0, view_.width - right);
+  const double along_half = 8 * 2 * p.h();
+  if (p.diagnostics == DiagnosticsKind::kDrop) {
+    const Side w = p.diagnostics_wall;
+    const double along = status.diagnostics.Get("contact_right");
+    if (!std::isfinite(along)) return std::nullopt;
+    const double behind = (p.walls[w].layers + 1) * p.dx;  // the wall, and a spacing
+    if (w == kBottom || w == kTop) {
+      const double depth = 2 * along_half * aspect;
+      const double wall = w == kBottom ? p.domain_min.y() : p.domain_max.y();
+      const double y0 = w == kBottom ? wall - behind : wall + behind - depth;
+      return WorldRect{along - along_half, y0, along + along_half, y0 + depth};
+    }
+    // A side wall: the window is tall along it, and as wide as the aspect allows.
+    const double depth = 2 * along_half / aspect;
+    const double wall = w == kLeft ? p.domain_min.x() : p.domain_max.x();
+    const double x0 = w == kLeft ? wall - behind : wall + behind - depth;
+    return WorldRect{x0, along - along_half, x0 + depth, along + along_half};
+  }
+  if (p.diagnostics == DiagnosticsKind::kMeniscus) {
+    const double y = p.meniscus_level + status.diagnostics.Get("rise_left");
+    if (!std::isfinite(y)) return std::nullopt;
+    const double x0 = p.domain_min.x() - (p.walls[kLeft].layers + 1) * p.dx;
+    const double half_h = along_half * aspect;
+    return WorldRect{x0, y - half_h, x0 + 2 * along_half, y + half_h};
+  }
+  return std::nullopt;
 }
 
 void Panels::RecordPanel() {

@@ -97,7 +97,25 @@ void Panels::BeginWindow(const char* title, bool right) {
 
 void Panels::EndWindow(bool right) {
   next_y_[right] += ImGui::GetWindowHeight() + 6;
+  if (right) right_width_ = std::max(right_width_, ImGui::GetWindowWidth() + 10);
   ImGui::End();
+}
+
+void Panels::SetPlaying(bool on) {
+  if (on == playing_) return;
+  playing_ = on;
+  Log(on ? "play" : "pause");
+}
+
+void Panels::Reset() {
+  engine_.Send({EngineCommand::kReset, 0, std::make_shared<Params>(params_)});
+  ResetTo("", {}, params_);
+  Log("reset");
+}
+
+void Panels::SetCustomZoom(std::optional<WorldRect> r) {
+  custom_zoom_ = r;
+  zoom_ = r ? 2 : 0;
 }
 
 std::optional<bool> Panels::TakeRecordRequest() {
@@ -118,6 +136,7 @@ void Panels::SetRecording(bool on, long long frames, const std::string& error) {
 
 void Panels::Draw(const EngineStatus& status, const Diagnostics& reference) {
   widgets_.clear();
+  right_width_ = 0;
   next_y_[0] = 34;  // below the frame's caption, which starts at the top left
   next_y_[1] = 10;
   if (!status.error.empty() && status.error != last_error_) Log("warning: " + status.error);
@@ -163,11 +182,7 @@ void Panels::CasePanel() {
   if (ImGui::Button("Load")) Load(case_file_, {});
   Track("Load", "");
   ImGui::SameLine();
-  if (ImGui::Button("Reset")) {
-    engine_.Send({EngineCommand::kReset, 0, std::make_shared<Params>(params_)});
-    ResetTo("", {}, params_);
-    Log("reset");
-  }
+  if (ImGui::Button("Reset")) Reset();
   Track("Reset", "");
   EndWindow(false);
 }

@@ -45,6 +45,17 @@ class Panels {
 
   bool playing() const { return playing_; }
   bool show_panels() const { return show_panels_; }
+  // What the window's keys and mouse do (app/gui): as the Play/Pause buttons, the Reset button
+  // and the "Panels in frames" box; a zoom rectangle of the mouse's ("custom" in the Zoom box),
+  // or none to show the whole domain again.
+  void SetPlaying(bool on);
+  void Reset();
+  void SetShowPanels(bool on) { show_panels_ = on; }
+  void SetCustomZoom(std::optional<WorldRect> r);
+  std::optional<double> stop_at() const { return stop_at_; }  // the Run panel's "Until", s
+  // The width of the right-hand column of panels in the last frame drawn (0 with none shown),
+  // which the colour bar keeps clear of.
+  float right_column_width() const { return right_width_; }
   double frame_interval() const { return frame_interval_; }  // s of simulated time a frame
   // Where the next frame's stepping ends when playing: a frame interval on, or the Run panel's
   // "Until" time if that comes first.
@@ -73,6 +84,7 @@ class Panels {
   void RecordPanel();
   void PlotsPanel(const Diagnostics& reference);
   void LogPanel();
+  std::optional<WorldRect> ContactLineZoom(const EngineStatus& status) const;
   // Windows stack down the left or right edge in the order they are drawn.
   void BeginWindow(const char* title, bool right);
   void EndWindow(bool right);
@@ -93,7 +105,9 @@ class Panels {
   bool playing_ = false, show_panels_ = true, show_speed_ = false;
   std::optional<double> stop_at_;  // s; playing pauses there (Run until)
   std::string last_error_;
-  int zoom_ = 0;  // 0 whole domain, 1 contact line
+  int zoom_ = 0;  // 0 whole domain, 1 contact line, 2 custom (custom_zoom_)
+  std::optional<WorldRect> custom_zoom_;
+  float right_width_ = 0;
   RecordSettings record_;
   char record_path_[256] = "recording";
   std::optional<bool> record_request_;

@@ -9,6 +9,7 @@
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -16,6 +17,7 @@
 
 #include "app/case/case_file.h"
 #include "app/case/run_driver.h"
+#include "app/interactive/caption.h"
 #include "app/interactive/engine_thread.h"
 #include "app/interactive/panels.h"
 #include "app/interactive/session_script.h"
@@ -31,6 +33,9 @@ namespace {
 constexpr int kEnterKey = 13;
 
 struct SessionInterrupted {
+  int line;
+};
+struct SessionClosed {  // the window it ran in was closed (droplab gui --session)
   int line;
 };
 
@@ -50,10 +55,11 @@ struct Input {  // one frame of synthetic input
 class Session {
  public:
   Session(std::string file, int width, int height, std::string out,
-          std::vector<std::string> overrides)
+          std::vector<std::string> overrides, std::function<bool(const droplab::Frame&)> present)
       : file_(std::move(file)),
         out_(std::move(out)),
-        command_line_overrides_(std::move(overrides)) {
+        command_line_overrides_(std::move(overrides)),
+        present_(std::move(present)) {
     view_.width = width;
     view_.height = height;
     view_.overlays[kOverlayInterface] = view_.overlays[kOverlayCaption] = true;
@@ -376,6 +382,13 @@ class Session {
 
   bool recording() const { return mp4_ || png_; }
 
+  void WaitForEngine() {
+    const auto wait_start = std::chrono::steady_clock::now();
+    engine_->WaitIdle();
+    engine_seconds_ +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wait_start).count();
+  }
+
   // Drives the Record panel as a person would: MP4 for a FILE ending in .mp4, else a folder of
   // PNG frames; the path typed in; Record clicked.
   void RecordStart(const std::string& file) {
@@ -425,9 +438,15 @@ class Session {
     panels_->SetRecording(false, frames, record_error_);
   }
 
+  // One frame: the engine steps to the frame's time first (while playing), then the panels
+  // are drawn with that status and the frame with that snapshot, so that the Run panel and the
+  // caption show the same time.
   void Frame(const Input& in) {
     // Ctrl-C ends the session between frames; the destructor closes a movie being recorded.
     if (InterruptGuard::Interrupted()) throw SessionInterrupted{line_};
+    if (panels_->playing())
+      engine_->Send({EngineCommand::kRunUntil, panels_->NextFrameTime(engine_->Status().time)});
+    WaitForEngine();
     ImGuiIO& io = ImGui::GetIO();
     io.MousePos = in.pos;
     io.MouseDown[0] = in.down;
@@ -445,19 +464,13 @@ class Session {
       else
         StopRecording();
     }
-    if (panels_->playing())
-      engine_->Send({EngineCommand::kRunUntil, panels_->NextFrameTime(status.time)});
-    const auto wait_start = std::chrono::steady_clock::now();
-    engine_->WaitIdle();
-    engine_seconds_ +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wait_start).count();
+    WaitForEngine();  // what the panels sent (a slider, a reset) shows in this frame
     snapshot_ = engine_->LatestSnapshot();
-    const Params p = engine_->CurrentParams();
-    view_.contact_angle_deg = p.ShownContactAngle();
-    view_.receding_deg = p.ShownWall().receding();
-    view_.advancing_deg = p.ShownWall().advancing();
+    SetCaption(view_, engine_->CurrentParams());
+    view_.bar_inset = panels_->show_panels() ? static_cast<int>(panels_->right_column_width()) : 0;
     frame_ = renderer_->Render(snapshot_, view_,
                                panels_->show_panels() ? ImGui::GetDrawData() : nullptr);
+    if (present_ && !present_(frame_)) throw SessionClosed{line_};
     ++frames_;
     if (mp4_) mp4_->Write(frame_.rgba);
     if (png_) png_->Write(png_frames_++, frame_.width, frame_.height, frame_.rgba);
@@ -478,6 +491,7 @@ class Session {
  private:
   std::string file_, out_;
   std::vector<std::string> command_line_overrides_;  // --set, applied to every load
+  std::function<bool(const droplab::Frame&)> present_;  // the window's, or empty
   int line_ = 0;
   View view_;
   double t_end_ = 0;
@@ -505,11 +519,14 @@ int RunSession(const SessionOptions& o) {
     std::ifstream in(script);
     if (!in) throw InputError(script + ": cannot open the script");
     const std::vector<ScriptLine> lines = ParseScript(in, script);
-    Session session(script, o.width, o.height, o.out, o.overrides);
+    Session session(script, o.width, o.height, o.out, o.overrides, o.present);
     const auto start = std::chrono::steady_clock::now();
     session.Run(lines);
     session.PrintSummary(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  } catch (const SessionClosed& e) {
+    std::fprintf(stderr, "droplab: %s:%d: the window was closed\n", script.c_str(), e.line);
+    return ExitCode(RunStatus::kDone);
   } catch (const SessionInterrupted& e) {
     std::fprintf(stderr, "droplab: %s:%d: stopped by Ctrl-C\n", script.c_str(), e.line);
     return ExitCode(RunStatus::kInterrupted);

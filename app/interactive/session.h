@@ -5,16 +5,22 @@
 // case's output interval unless the Record panel changes it), so the same script gives the same
 // frames. Script commands (one a line, # comments; labels in double quotes) are documented in
 // app/README.md.
+#include <functional>
 #include <string>
 #include <vector>
 
 namespace droplab {
+
+struct Frame;
 
 struct SessionOptions {
   std::string script;
   std::string out = "out/session";     // where the files the script names are written
   std::vector<std::string> overrides;  // added to every `load` of the script
   int width = 1280, height = 720;      // of the frames, even
+  // Called with every frame (droplab gui --session shows it in its window); false ends the
+  // session as `quit` would.
+  std::function<bool(const Frame&)> present;
 };
 
 // 0 when the script ran to its end or `quit`; 1 on a bad script, a widget not on screen or a

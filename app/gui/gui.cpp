@@ -1,0 +1,358 @@
+#include "app/gui/gui.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <optional>
+
+#include "app/case/case_file.h"
+#include "app/case/run_driver.h"
+#include "app/gui/gui_window.h"
+#include "app/interactive/caption.h"
+#include "app/interactive/engine_thread.h"
+#include "app/interactive/panels.h"
+#include "app/interactive/session.h"
+#include "engine/reference.h"
+#include "render/font.h"
+#include "render/frame_renderer.h"
+#include "render/overlays.h"
+
+namespace droplab {
+namespace {
+
+// The keys, as the Help panel and the README list them.
+constexpr const char* kHelp[][2] = {
+    {"Space", "play / pause"},
+    {"S", "one step"},
+    {"R", "reset the case"},
+    {"F", "fit the domain (or double-click)"},
+    {"1-7", "colour: phase, normal, curvature, pressure, speed, colour, density"},
+    {"P", "panels on / off"},
+    {"Esc", "quit"},
+    {"wheel", "zoom about the cursor"},
+    {"drag", "pan"},
+    {"hover", "a particle's values"},
+};
+
+// ImGui 1.86 takes keys by index into KeysDown: GLFW's codes, as its own GLFW backend does.
+void MapKeys(ImGuiIO& io) {
+  const std::pair<ImGuiKey, int> keys[] = {
+      {ImGuiKey_Tab, GLFW_KEY_TAB},
+      {ImGuiKey_LeftArrow, GLFW_KEY_LEFT},
+      {ImGuiKey_RightArrow, GLFW_KEY_RIGHT},
+      {ImGuiKey_UpArrow, GLFW_KEY_UP},
+      {ImGuiKey_DownArrow, GLFW_KEY_DOWN},
+      {ImGuiKey_PageUp, GLFW_KEY_PAGE_UP},
+      {ImGuiKey_PageDown, GLFW_KEY_PAGE_DOWN},
+      {ImGuiKey_Home, GLFW_KEY_HOME},
+      {ImGuiKey_End, GLFW_KEY_END},
+      {ImGuiKey_Insert, GLFW_KEY_INSERT},
+      {ImGuiKey_Delete, GLFW_KEY_DELETE},
+      {ImGuiKey_Backspace, GLFW_KEY_BACKSPACE},
+      {ImGuiKey_Space, GLFW_KEY_SPACE},
+      {ImGuiKey_Enter, GLFW_KEY_ENTER},
+      {ImGuiKey_Escape, GLFW_KEY_ESCAPE},
+      {ImGuiKey_KeyPadEnter, GLFW_KEY_KP_ENTER},
+      {ImGuiKey_A, GLFW_KEY_A},
+      {ImGuiKey_C, GLFW_KEY_C},
+      {ImGuiKey_V, GLFW_KEY_V},
+      {ImGuiKey_X, GLFW_KEY_X},
+      {ImGuiKey_Y, GLFW_KEY_Y},
+      {ImGuiKey_Z, GLFW_KEY_Z},
+  };
+  for (const auto& [imgui, glfw] : keys) io.KeyMap[imgui] = glfw;
+}
+
+// The world rectangle the whole drawing area shows (FitCamera letterboxes the viewed one): zoom
+// and pan act on it, so the point under the cursor stays under it.
+WorldRect Visible(const Snapshot& s, const View& v) {
+  const Camera c = FitCamera(s, v);
+  const double top = v.overlays[kOverlayCaption] ? kCaptionMargin : 0;
+  const double right = v.width - (IsScalar(v.mode) ? kBarMargin + v.bar_inset : 0);
+  return {c.x0 + (0 - c.ox) / c.ppm, c.y1 - (v.height - c.oy) / c.ppm,
+          c.x0 + (right - c.ox) / c.ppm, c.y1 - (top - c.oy) / c.ppm};
+}
+
+Vec2 ToWorld(const Camera& c, double px, double py) {
+  return {c.x0 + (px - c.ox) / c.ppm, c.y1 - (py - c.oy) / c.ppm};
+}
+
+class Gui {
+ public:
+  Gui(GuiWindow& window, const Case& c, const std::vector<std::string>& overrides)
+      : window_(window), engine_(c.params, /*start_paused=*/true) {
+    view_.width = window.width();
+    view_.height = window.height();
+    view_.overlays[kOverlayInterface] = view_.overlays[kOverlayCaption] = true;
+    view_.case_name = c.name;
+    panels_ = std::make_unique<Panels>(engine_, view_);
+    panels_->ResetTo(c.path, overrides, c.params);
+    panels_->Log("loaded " + c.path);
+    t_end_ = c.params.t_end;
+  }
+
+  int Run() {
+    std::string error;
+    renderer_ = FrameRenderer::Create(view_.width, view_.height, &error);
+    if (!renderer_) {
+      std::fprintf(stderr, "droplab gui: renderer: %s\n", error.c_str());
+      return kExitError;
+    }
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;
+    MapKeys(io);
+    ImGui::StyleColorsDark();
+    const float scale = window_.content_scale();
+    ImGui::GetStyle().ScaleAllSizes(scale);
+    io.Fonts->AddFontFromFileTTF(Font::kDefaultPath, 15.0f * scale);
+    unsigned char* pixels = nullptr;
+    int w = 0, h = 0;
+    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
+    InterruptGuard guard;
+    double last = glfwGetTime();
+    while (!window_.ShouldClose()) {
+      if (InterruptGuard::Interrupted()) {
+        ImGui::DestroyContext();
+        return ExitCode(RunStatus::kInterrupted);
+      }
+      window_.PollEvents();
+      const double now = glfwGetTime();
+      io.DeltaTime = static_cast<float>(std::max(now - last, 1e-4));
+      last = now;
+      Frame(window_.TakeInput());
+    }
+    ImGui::DestroyContext();
+    return 0;
+  }
+
+ private:
+  void Frame(const WindowInput& in) {
+    ImGuiIO& io = ImGui::GetIO();
+    if (window_.width() != view_.width || window_.height() != view_.height) Resize();
+    io.DisplaySize = ImVec2(static_cast<float>(view_.width), static_cast<float>(view_.height));
+    io.MousePos = ImVec2(static_cast<float>(in.mouse_x), static_cast<float>(in.mouse_y));
+    io.MouseDown[0] = in.left_down;
+    io.MouseDown[1] = in.right_down;
+    io.MouseWheel = static_cast<float>(in.wheel);
+    io.KeyCtrl = in.ctrl;
+    io.KeyShift = in.shift;
+    // A press is held for one frame: enough for ImGui to see it, repeats arrive as presses.
+    std::fill(std::begin(io.KeysDown), std::end(io.KeysDown), false);
+    for (int k : in.keys)
+      if (k >= 0 && k < static_cast<int>(std::size(io.KeysDown))) io.KeysDown[k] = true;
+    for (unsigned c : in.chars) io.AddInputCharacter(c);
+
+    ImGui::NewFrame();
+    const EngineStatus status = engine_.Status();
+    const Params p = engine_.CurrentParams();
+    panels_->Draw(status, ReferenceAnswers(p, MainParticles()));
+    HelpPanel();
+    const bool mouse_free = !io.WantCaptureMouse;
+    if (mouse_free) Hover(in);
+    ImGui::Render();
+    if (!io.WantCaptureKeyboard) Keys(in);
+    if (mouse_free) Camera(in);
+    DriveEngine(status);
+    if (const auto request = panels_->TakeRecordRequest())
+      panels_->SetRecording(false, 0,
+                            "recording is for sessions and droplab record, whose frames keep "
+                            "simulated time; the window draws at the display's rate");
+
+    snapshot_ = engine_.LatestSnapshot();
+    SetCaption(view_, p);
+    view_.bar_inset = panels_->show_panels() ? static_cast<int>(panels_->right_column_width()) : 0;
+    const droplab::Frame f = renderer_->Render(
+        snapshot_, view_, panels_->show_panels() ? ImGui::GetDrawData() : nullptr);
+    window_.Present(f);
+    if (!shown_) {  // a line a script (or a test) can wait for
+      std::fprintf(stderr, "droplab gui: showing %s in a %dx%d window\n", view_.case_name.c_str(),
+                   view_.width, view_.height);
+      shown_ = true;
+    }
+    last_mouse_ = {in.mouse_x, in.mouse_y};
+    last_left_ = in.left_down;
+  }
+
+  int MainParticles() {
+    if (main_particles_ < 0) {
+      const Snapshot s = engine_.LatestSnapshot();
+      const int main = engine_.CurrentParams().main_phase;
+      main_particles_ = 0;
+      for (int i = 0; i < s.n_fluid; ++i) main_particles_ += s.phase[i] == main;
+    }
+    return main_particles_;
+  }
+
+  void Resize() {
+    std::string error;
+    auto r = FrameRenderer::Create(window_.width(), window_.height(), &error);
+    if (!r) return;  // keep drawing at the old size
+    renderer_ = std::move(r);
+    view_.width = window_.width();
+    view_.height = window_.height();
+  }
+
+  void HelpPanel() {
+    const ImVec2 size = ImGui::GetIO().DisplaySize;
+    // Bottom middle, folded until opened: the panels' columns fill the sides.
+    ImGui::SetNextWindowPos(ImVec2(0.5f * size.x, size.y - 10), ImGuiCond_Always, ImVec2(0.5f, 1));
+    ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
+    ImGui::Begin("Help (keys)", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+    for (const auto& [key, what] : kHelp) {
+      ImGui::TextUnformatted(key);
+      ImGui::SameLine(70);
+      ImGui::TextUnformatted(what);
+    }
+    ImGui::End();
+  }
+
+  // The particle under the cursor: its phase and fields, in a tooltip.
+  void Hover(const WindowInput& in) {
+    const Snapshot& s = snapshot_;
+    if (s.size() == 0 || in.mouse_x < 0 || in.left_down) return;
+    const droplab::Camera cam = FitCamera(s, view_);
+    const Vec2 at = ToWorld(cam, in.mouse_x, in.mouse_y);
+    int best = -1;
+    double best_d2 = 0.25 * s.dx * s.dx * 1.44;  // within 0.6 dx: the particle's own disc
+    for (int i = 0; i < s.size(); ++i) {
+      const double d2 = (s.pos[i] - at).squaredNorm();
+      if (d2 < best_d2) best_d2 = d2, best = i;
+    }
+    if (best < 0) return;
+    const int i = best;
+    ImGui::BeginTooltip();
+    if (s.wall[i])
+      ImGui::Text("wall particle %d", i);
+    else
+      ImGui::Text("%s particle %d", s.phase_names[s.phase[i]].c_str(), i);
+    ImGui::Text("x, y      %.2f, %.2f um", s.pos[i].x() * 1e6, s.pos[i].y() * 1e6);
+    ImGui::Text("velocity  %.4g, %.4g m/s", s.vel[i].x(), s.vel[i].y());
+    ImGui::Text("pressure  %.4g Pa", s.pressure[i]);
+    if (!s.wall[i]) ImGui::Text("density   %.6g kg/m^3", s.rho[i]);
+    ImGui::Text("colour    %.3f", s.cbar[i]);
+    ImGui::Text("curvature %.4g 1/m", s.curvature[i]);
+    ImGui::EndTooltip();
+  }
+
+  void Keys(const WindowInput& in) {
+    for (int k : in.keys) {
+      if (k == GLFW_KEY_SPACE) panels_->SetPlaying(!panels_->playing());
+      if (k == GLFW_KEY_S) {
+        panels_->SetPlaying(false);
+        engine_.Send({EngineCommand::kStep});
+        panels_->Log("step");
+      }
+      if (k == GLFW_KEY_R) {
+        panels_->Reset();
+        main_particles_ = -1;
+      }
+      if (k == GLFW_KEY_F) panels_->SetCustomZoom(std::nullopt);
+      if (k >= GLFW_KEY_1 && k <= GLFW_KEY_7) view_.mode = static_cast<ColourMode>(k - GLFW_KEY_1);
+      if (k == GLFW_KEY_P) panels_->SetShowPanels(!panels_->show_panels());
+      if (k == GLFW_KEY_ESCAPE) window_.RequestClose();
+    }
+  }
+
+  // Wheel: zoom about the cursor by 1.25 a step; left drag: pan; double-click: fit.
+  void Camera(const WindowInput& in) {
+    if (snapshot_.size() == 0) return;
+    if (in.double_click) {
+      panels_->SetCustomZoom(std::nullopt);
+      return;
+    }
+    WorldRect r = Visible(snapshot_, view_);
+    const droplab::Camera cam = FitCamera(snapshot_, view_);
+    bool moved = false;
+    if (in.wheel != 0 && in.mouse_x >= 0) {
+      const double f = std::pow(1.25, in.wheel);
+      const Vec2 c = ToWorld(cam, in.mouse_x, in.mouse_y);
+      r = {c.x() + (r.x0 - c.x()) / f, c.y() + (r.y0 - c.y()) / f, c.x() + (r.x1 - c.x()) / f,
+           c.y() + (r.y1 - c.y()) / f};
+      moved = true;
+    }
+    if (in.left_down && last_left_ && last_mouse_[0] >= 0) {
+      const double dx = (in.mouse_x - last_mouse_[0]) / cam.ppm;
+      const double dy = (in.mouse_y - last_mouse_[1]) / cam.ppm;
+      if (dx != 0 || dy != 0) {
+        r = {r.x0 - dx, r.y0 + dy, r.x1 - dx, r.y1 + dy};
+        moved = true;
+      }
+    }
+    if (moved) panels_->SetCustomZoom(r);
+  }
+
+  // The engine runs free while playing, to the Run panel's "Until" or time.end, and is paused
+  // otherwise; a command goes only when what is wanted changes.
+  void DriveEngine(const EngineStatus& status) {
+    std::optional<double> want;
+    if (panels_->playing() && status.error.empty())
+      want = panels_->stop_at() ? *panels_->stop_at() : t_end_;
+    if (want == sent_) return;
+    if (want)
+      engine_.Send({EngineCommand::kRunUntil, *want});
+    else
+      engine_.Send({EngineCommand::kPause});
+    sent_ = want;
+  }
+
+  GuiWindow& window_;
+  EngineThread engine_;
+  View view_;
+  std::unique_ptr<Panels> panels_;
+  std::unique_ptr<FrameRenderer> renderer_;
+  Snapshot snapshot_;
+  double t_end_ = 0;
+  int main_particles_ = -1;
+  std::optional<double> sent_;
+  std::array<double, 2> last_mouse_{-1, -1};
+  bool last_left_ = false;
+  bool shown_ = false;
+};
+
+}  // namespace
+
+int RunGui(const GuiOptions& o) {
+  std::string error;
+  std::unique_ptr<GuiWindow> window =
+      GuiWindow::Open(o.width, o.height, o.fullscreen, "DropLab", &error);
+  if (!window) {
+    std::fprintf(stderr,
+                 "droplab gui: %s; without a display, droplab session SCRIPT runs the "
+                 "application and writes its frames (app/README.md)\n",
+                 error.c_str());
+    return kExitError;
+  }
+  if (!o.session.empty()) {
+    SessionOptions s;
+    s.script = o.session;
+    s.out = o.out;
+    s.overrides = o.overrides;
+    s.width = o.width;
+    s.height = o.height;
+    GuiWindow* w = window.get();
+    s.present = [w](const droplab::Frame& f) {
+      w->Present(f);
+      w->PollEvents();
+      return !w->ShouldClose();
+    };
+    return RunSession(s);
+  }
+  Case c;
+  try {
+    c = LoadCase(o.case_path.empty() ? "cases/wetting.toml" : o.case_path, o.overrides);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "droplab gui: %s\n", e.what());
+    return kExitError;
+  }
+  Gui gui(*window, c, o.overrides);
+  return gui.Run();
+}
+
+}  // namespace droplab

@@ -1,0 +1,25 @@
+#pragma once
+// What the frame's caption says of the walls, from the parameters the engine has now: one
+// angle (and window) when every wall has the same, else each wall's.
+#include <limits>
+
+#include "engine/params.h"
+#include "render/view.h"
+
+namespace droplab {
+
+inline void SetCaption(View& v, const Params& p) {
+  v.contact_angle_deg = p.ShownContactAngle();
+  v.receding_deg = p.ShownWall().receding();
+  v.advancing_deg = p.ShownWall().advancing();
+  v.walls_differ = p.WallsDiffer();
+  for (int side = 0; side < 4; ++side) {
+    const WallSpec& w = p.walls[side];
+    const double none = std::numeric_limits<double>::quiet_NaN();
+    v.wall_angle_deg[side] = w.present ? w.contact_angle_deg : none;
+    v.wall_receding_deg[side] = w.present ? w.receding() : none;
+    v.wall_advancing_deg[side] = w.present ? w.advancing() : none;
+  }
+}
+
+}  // namespace droplab
