@@ -102,7 +102,7 @@ void AddColourBar(Canvas& ui, const Font& font, const View& v, const ColourScale
           text);
 }
 
-void AddCaption(Canvas& ui, const Font& font, const Snapshot& s, const View& v) {
+std::string CaptionText(const Snapshot& s, const View& v) {
   char buf[160];
   std::snprintf(buf, sizeof buf, "%s   t = %.4f ms", v.case_name.c_str(), s.time * 1e3);
   std::string caption = buf;
@@ -131,7 +131,11 @@ void AddCaption(Canvas& ui, const Font& font, const Snapshot& s, const View& v) 
     }
   }
   caption += std::string("   ") + kColourModeNames[static_cast<int>(v.mode)];
-  ui.Text(font, caption, 8, 20, {240, 240, 240});
+  return caption;
+}
+
+void AddCaption(Canvas& ui, const Font& font, const Snapshot& s, const View& v) {
+  ui.Text(font, CaptionText(s, v), 8, 20, {240, 240, 240});
 }
 
 }  // namespace droplab

@@ -63,28 +63,34 @@ void Panels::ViewPanel(const EngineStatus& status) {
 }
 
 // The contact line: the right end of a drop's base (contact_right), or where the meniscus
-// meets the left wall; a window 16 kernel supports along the wall, as deep across it as the
-// frame's drawing area allows at that width, and with the wall's particles (and a spacing) at
-// its edge, so that the fluid above the line fills it rather than the inside of the wall.
+// meets the left wall; a window 16 kernel supports along the wall (wider when the drop is
+// taller than that allows), as deep across it as the frame's drawing area allows at that
+// width, with the wall's particles (and a spacing) at its edge, so that the fluid above the
+// line fills it rather than the inside of the wall.
 std::optional<WorldRect> Panels::ContactLineZoom(const EngineStatus& status) const {
   const Params& p = params_;
   const double top = view_.overlays[kOverlayCaption] ? kCaptionMargin : 0;
   const double right = IsScalar(view_.mode) ? kBarMargin + view_.bar_inset : 0;
   const double aspect = std::max(1.0, view_.height - top) / std::max(1.0, view_.width - right);
-  const double along_half = 8 * 2 * p.h();
+  double along_half = 8 * 2 * p.h();
   if (p.diagnostics == DiagnosticsKind::kDrop) {
     const Side w = p.diagnostics_wall;
     const double along = status.diagnostics.Get("contact_right");
     if (!std::isfinite(along)) return std::nullopt;
     const double behind = (p.walls[w].layers + 1) * p.dx;  // the wall, and a spacing
+    // Deep enough for the whole drop (its height, and a tenth more), wide by the aspect.
+    const double height = status.diagnostics.Get("height");
+    const double fit = std::isfinite(height) ? behind + 1.1 * height : 0;
     if (w == kBottom || w == kTop) {
-      const double depth = 2 * along_half * aspect;
+      const double depth = std::max(2 * along_half * aspect, fit);
+      along_half = depth / aspect / 2;
       const double wall = w == kBottom ? p.domain_min.y() : p.domain_max.y();
       const double y0 = w == kBottom ? wall - behind : wall + behind - depth;
       return WorldRect{along - along_half, y0, along + along_half, y0 + depth};
     }
     // A side wall: the window is tall along it, and as wide as the aspect allows.
-    const double depth = 2 * along_half / aspect;
+    const double depth = std::max(2 * along_half / aspect, fit);
+    along_half = depth * aspect / 2;
     const double wall = w == kLeft ? p.domain_min.x() : p.domain_max.x();
     const double x0 = w == kLeft ? wall - behind : wall + behind - depth;
     return WorldRect{x0, along - along_half, x0 + depth, along + along_half};

@@ -327,7 +327,9 @@ class Session {
         return;
       }
     }
-    if (w[3] == "mark") {
+    if (w[3] == "frame") {
+      want = snapshot_.time;  // the simulated time the current frame shows (its caption's)
+    } else if (w[3] == "mark") {
       if (name == "time")
         want = marked_time_;
       else if (name == "step")

@@ -89,7 +89,7 @@ std::string Check(const std::vector<std::string>& w) {
     const std::string& op = w[2];
     if (op != "==" && op != "<" && op != ">" && op != "<=" && op != ">=")
       return "unknown comparison " + op + "; expected ==, <, >, <= or >=";
-    if (op != "==" && w[3] != "mark" && !Number(w[3], v))
+    if (op != "==" && w[3] != "mark" && w[3] != "frame" && !Number(w[3], v))
       return "expected a number after " + op + ", got " + w[3];
     return "";
   }

@@ -108,6 +108,59 @@ expect "Zoom" == "contact line"
   EXPECT_EQ(r.code, 0) << r.err;
 }
 
+// The Run panel's time is the time of the frame it is drawn into (the caption's), playing or
+// paused: the engine steps to the frame's time before the panels are drawn.
+TEST(Session, TheRunPanelShowsTheFramesTime) {
+  const Result r = RunScript("frame_time", R"S(
+load CASE
+expect "Time" == frame
+click "Play"
+wait frames=3
+expect "Time" == frame
+expect time == frame
+wait frames=2
+click "Pause"
+expect "Time" == frame
+expect time > 1e-5
+)S",
+                             fs::temp_directory_path() / "droplab_session_frame_time");
+  EXPECT_EQ(r.code, 0) << r.err;
+}
+
+// The contact-line zoom of a drop at the start (a tangent circle, its full height) in a frame
+// of another aspect: the wall along the bottom edge and the drop's top inside the frame.
+TEST(Session, TheContactLineZoomShowsTheWallAndTheWholeDrop) {
+  const fs::path out = fs::temp_directory_path() / "droplab_session_zoom";
+  const Result r = RunScript("zoom", R"S(
+load CASE
+select "Zoom" "contact line"
+screenshot zoom.png 640x320
+)S",
+                             out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::vector<unsigned char> px = Pixels(out / "zoom.png");
+  ASSERT_EQ(px.size(), 640u * 320 * 4);
+  const auto row_has = [&](int y, int r0, int g0, int b0) {
+    for (int x = 0; x < 640; ++x) {
+      const unsigned char* p = &px[(y * 640 + x) * 4];
+      if (std::abs(p[0] - r0) < 8 && std::abs(p[1] - g0) < 8 && std::abs(p[2] - b0) < 8)
+        return true;
+    }
+    return false;
+  };
+  int last_oil = -1, first_oil = -1, wall_rows = 0;
+  for (int y = 0; y < 320; ++y) {
+    if (row_has(y, 230, 159, 0)) {
+      if (first_oil < 0) first_oil = y;
+      last_oil = y;
+    }
+    wall_rows += row_has(y, 128, 128, 128) && y > 240;
+  }
+  EXPECT_GT(wall_rows, 10);      // the floor's particles along the bottom
+  EXPECT_GT(first_oil, 30 + 2);  // the drop's top below the caption, not cut by the frame
+  EXPECT_GT(last_oil, 200);      // and its base down at the floor
+}
+
 TEST(Session, ScreenshotsShowThePanelsOnlyWhenAskedAndRepeatExactly) {
   const std::string script = R"(
 load CASE

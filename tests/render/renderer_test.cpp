@@ -9,6 +9,7 @@
 #include "render/colour_maps.h"
 #include "render/field_sampler.h"
 #include "render/frame_renderer.h"
+#include "render/overlays.h"
 #include "support/grid_snapshot.h"
 
 namespace droplab {
@@ -145,6 +146,68 @@ TEST(Renderer, SameSnapshotSameBytes) {
 
 namespace droplab {
 namespace {
+
+// Panels over the right edge (View::bar_inset): the colour bar is drawn left of them.
+TEST(Renderer, TheColourBarKeepsClearOfThePanels) {
+  Snapshot s = Lattice();
+  for (int i = 0; i < s.size(); ++i) s.pressure[i] = s.pos[i].x() - 20;
+  View v;
+  v.width = 640;
+  v.height = 240;
+  v.mode = ColourMode::kPressure;
+  v.bar_inset = 200;
+  auto r = MakeRenderer(v.width, v.height);
+  ASSERT_TRUE(r);
+  const Frame f = r->Render(s, v);
+  int beside = 0;
+  for (int y = 0; y < v.height; ++y)
+    for (int x = v.width - v.bar_inset; x < v.width; ++x)
+      beside += PixelAt(f, {x + 0.5, y + 0.5}) != kBackground;
+  EXPECT_EQ(beside, 0);  // nothing under where the panels are
+  // The bar's middle (zero on the diverging map) at the left of the inset.
+  const double bar_x = v.width - v.bar_inset - kBarMargin + 24;
+  const Rgb mid = PixelAt(f, {bar_x, 0.5 * v.height}), zero = Diverging(0.0);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(mid[k], zero[k], 4);
+}
+
+// Velocity arrows are the fluid's: none starts inside a wall.
+TEST(Renderer, VelocityArrowsStayOutOfTheWalls) {
+  Snapshot s = Lattice();
+  for (int i = 0; i < s.size(); ++i) s.vel[i] = Vec2(1, 0);
+  View v;
+  v.width = 420;
+  v.height = 240;
+  v.overlays[kOverlayVelocity] = true;
+  auto r = MakeRenderer(v.width, v.height);
+  ASSERT_TRUE(r);
+  const Frame f = r->Render(s, v);
+  const Camera cam = FitCamera(s, v);
+  // Arrows are near-white grey, anti-aliased; the fluid's colours and the walls' grey are not.
+  int in_wall = 0, in_fluid = 0;
+  for (int y = 0; y < v.height; ++y)
+    for (int x = 0; x < v.width; ++x) {
+      const Rgb c = PixelAt(f, {x + 0.5, y + 0.5});
+      if (c[0] < 200 || std::abs(c[0] - c[1]) > 10 || std::abs(c[1] - c[2]) > 10) continue;
+      (cam.y1 - (y + 0.5 - cam.oy) / cam.ppm < 0 ? in_wall : in_fluid) += 1;
+    }
+  EXPECT_EQ(in_wall, 0);
+  EXPECT_GT(in_fluid, 0);
+}
+
+TEST(Renderer, TheCaptionNamesEachWallWhereTheyDiffer) {
+  const Snapshot s = Lattice();
+  View v;
+  v.case_name = "tank";
+  v.contact_angle_deg = 90;
+  EXPECT_EQ(CaptionText(s, v), "tank   t = 0.0000 ms   contact angle 90 deg   phase");
+  v.walls_differ = true;
+  v.wall_angle_deg = {45, 45, 90, NAN};
+  v.wall_receding_deg = {45, 45, 80, NAN};
+  v.wall_advancing_deg = {45, 45, 100, NAN};
+  EXPECT_EQ(CaptionText(s, v),
+            "tank   t = 0.0000 ms   walls left 45, right 45, bottom 90 (window 80-100) deg   "
+            "phase");
+}
 
 TEST(Renderer, ImGuiPanelIsDrawnIntoTheFrame) {
   const Snapshot s = Lattice();
