@@ -11,6 +11,7 @@
 #include "gl_program.h"
 #include "imgui_draw.h"
 #include "overlays.h"
+#include "smooth_style.h"
 
 namespace droplab {
 namespace {
@@ -108,6 +109,8 @@ struct FrameRenderer::Impl {
   std::unique_ptr<Font> font;
   GLuint points = 0, tris = 0, vao = 0, vbo = 0, atlas = 0;
   std::unique_ptr<ImGuiDraw> imgui;  // made on the first frame with panels
+  std::unique_ptr<SmoothStyle> smooth;  // made on the first frame in the smooth style
+  bool smooth_failed = false;
 };
 
 std::unique_ptr<FrameRenderer> FrameRenderer::Create(int width, int height, std::string* error) {
@@ -142,10 +145,20 @@ FrameRenderer::~FrameRenderer() = default;
 
 namespace {
 
-// Walls first, then fluid, each in index order, so overlaps are the same always. Clipped to
-// the viewed rectangle `r`; the scissor stays on for the overlays.
+// Clips what follows to the viewed rectangle `r`; the scissor stays on for the overlays.
+void ScissorTo(const View& v, const Camera& cam, const WorldRect& r) {
+  const Vec2 top_left = cam.ToPixel({r.x0, r.y1}), bottom_right = cam.ToPixel({r.x1, r.y0});
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(static_cast<GLint>(std::floor(top_left.x())),
+            static_cast<GLint>(std::floor(v.height - bottom_right.y())),
+            static_cast<GLsizei>(std::ceil(bottom_right.x() - top_left.x())),
+            static_cast<GLsizei>(std::ceil(bottom_right.y() - top_left.y())));
+}
+
+// Walls first, then fluid, each in index order, so overlaps are the same always. As dots
+// (`dots`), a quarter of dx across and darkened, over the smooth style.
 void DrawParticles(GLuint program, const Snapshot& s, const View& v, const Camera& cam,
-                   const ColourScale& scale, const WorldRect& r) {
+                   const ColourScale& scale, bool dots = false) {
   std::vector<float> pts;
   pts.reserve(s.size() * 5);
   for (int pass = 0; pass < 2; ++pass) {
@@ -153,14 +166,15 @@ void DrawParticles(GLuint program, const Snapshot& s, const View& v, const Camer
       if ((s.wall[i] != 0) != (pass == 0)) continue;
       const Vec2 p = cam.ToPixel(s.pos[i]);
       const Rgb c = ParticleColour(s, i, v, scale);
+      const float shade = dots ? 0.55f / 255.f : 1 / 255.f;
       pts.insert(pts.end(), {static_cast<float>(2 * p.x() / v.width - 1),
-                             static_cast<float>(1 - 2 * p.y() / v.height), c[0] / 255.f,
-                             c[1] / 255.f, c[2] / 255.f});
+                             static_cast<float>(1 - 2 * p.y() / v.height), c[0] * shade,
+                             c[1] * shade, c[2] * shade});
     }
   }
   glUseProgram(program);
   glUniform1f(glGetUniformLocation(program, "size"),
-              static_cast<float>(std::max(1.0, s.dx * cam.ppm)));
+              static_cast<float>(std::max(1.0, (dots ? 0.25 : 1.0) * s.dx * cam.ppm)));
   glBufferData(GL_ARRAY_BUFFER, pts.size() * sizeof(float), pts.data(), GL_STREAM_DRAW);
   glEnableVertexAttribArray(0);
   glEnableVertexAttribArray(1);
@@ -168,12 +182,6 @@ void DrawParticles(GLuint program, const Snapshot& s, const View& v, const Camer
   glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 5 * sizeof(float), nullptr);
   glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 5 * sizeof(float),
                         reinterpret_cast<void*>(2 * sizeof(float)));
-  const Vec2 top_left = cam.ToPixel({r.x0, r.y1}), bottom_right = cam.ToPixel({r.x1, r.y0});
-  glEnable(GL_SCISSOR_TEST);
-  glScissor(static_cast<GLint>(std::floor(top_left.x())),
-            static_cast<GLint>(std::floor(v.height - bottom_right.y())),
-            static_cast<GLsizei>(std::ceil(bottom_right.x() - top_left.x())),
-            static_cast<GLsizei>(std::ceil(bottom_right.y() - top_left.y())));
   glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(pts.size() / 5));
 }
 
@@ -193,7 +201,19 @@ Frame FrameRenderer::Render(const Snapshot& s, const View& v, const ImDrawData* 
   // Particles and overlays stay inside the viewed rectangle; colour bar and caption are drawn
   // outside it, then the panels over everything.
   const WorldRect r = v.zoom ? *v.zoom : DomainWithWalls(s);
-  DrawParticles(m.points, s, v, cam, scale, r);
+  ScissorTo(v, cam, r);
+  if (v.style == RenderStyle::kSmooth && !m.smooth && !m.smooth_failed) {
+    m.smooth = SmoothStyle::Create(v.width, v.height);
+    m.smooth_failed = !m.smooth;
+    if (m.smooth_failed)
+      std::fprintf(stderr,
+                   "droplab: the smooth style's shaders did not compile; drawing particles\n");
+  }
+  if (v.style == RenderStyle::kSmooth && m.smooth)
+    m.smooth->Draw(s, v, cam, scale, m.vao, m.vbo);
+  else
+    DrawParticles(m.points, s, v, cam, scale);
+  if (v.overlays[kOverlayParticles]) DrawParticles(m.points, s, v, cam, scale, /*dots=*/true);
   Canvas overlays(v.width, v.height);
   AddOverlays(overlays, s, v, cam, r);
   DrawCanvas(m.tris, m.atlas, overlays);

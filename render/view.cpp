@@ -14,6 +14,16 @@ bool ParseColourMode(const std::string& name, ColourMode& mode) {
   return false;
 }
 
+bool ParseRenderStyle(const std::string& name, RenderStyle& style) {
+  for (size_t k = 0; k < kRenderStyleNames.size(); ++k) {
+    if (name == kRenderStyleNames[k]) {
+      style = static_cast<RenderStyle>(k);
+      return true;
+    }
+  }
+  return false;
+}
+
 bool ParseOverlays(const std::string& list, std::array<bool, kOverlayCount>& on, std::string& bad) {
   on.fill(false);
   std::istringstream in(list);

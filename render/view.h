@@ -10,10 +10,22 @@ enum class ColourMode { kPhase, kNormal, kCurvature, kPressure, kSpeed, kColour,
 inline constexpr std::array<const char*, 7> kColourModeNames = {
     "phase", "normal", "curvature", "pressure", "speed", "colour", "density"};
 
-enum Overlay { kOverlayInterface, kOverlayNormals, kOverlayForces, kOverlayVelocity,
-               kOverlayCaption, kOverlayCount };
+enum Overlay {
+  kOverlayInterface,
+  kOverlayNormals,
+  kOverlayForces,
+  kOverlayVelocity,
+  kOverlayCaption,
+  kOverlayParticles,
+  kOverlayCount
+};
+// "particles": each particle's centre as a small dark dot, over the smooth style's field.
 inline constexpr std::array<const char*, kOverlayCount> kOverlayNames = {
-    "interface", "normals", "forces", "velocity", "caption"};
+    "interface", "normals", "forces", "velocity", "caption", "particles"};
+
+// How particles are drawn: as discs of diameter dx, or as a continuous field (smooth_style.h).
+enum class RenderStyle { kParticles, kSmooth };
+inline constexpr std::array<const char*, 2> kRenderStyleNames = {"particles", "smooth"};
 
 struct WorldRect {
   double x0, y0, x1, y1;  // m
@@ -22,6 +34,7 @@ struct WorldRect {
 struct View {
   int width = 1280, height = 720;  // pixels
   ColourMode mode = ColourMode::kPhase;
+  RenderStyle style = RenderStyle::kParticles;
   std::array<bool, kOverlayCount> overlays{};
   std::optional<WorldRect> zoom;  // default: the whole domain with its walls
   std::string case_name;          // for the caption
@@ -40,6 +53,7 @@ struct View {
 };
 
 bool ParseColourMode(const std::string& name, ColourMode& mode);
+bool ParseRenderStyle(const std::string& name, RenderStyle& style);
 // A comma-separated list of overlay names; false (and the bad name) on an unknown one.
 bool ParseOverlays(const std::string& list, std::array<bool, kOverlayCount>& on, std::string& bad);
 

@@ -271,23 +271,26 @@ if want render_speed; then
 {
   echo "Measured on $machine, $(date -u +%Y-%m-%d), by \`scripts/update-tables.sh\`"
   echo "(\`build/bench/droplab_render_bench\`: a snapshot of each paper case after 20 steps, phase"
-  echo "colours, interface line and caption; encoding is H.264 through libx264, ultrafast)."
+  echo "colours, interface line and caption, in the particle and the smooth style; encoding is"
+  echo "H.264 through libx264, ultrafast)."
   echo
-  echo "| case | particles | frame | render only (frames/s) | render and encode (frames/s) |"
-  echo "| --- | --- | --- | --- | --- |"
+  echo "| case | particles | frame | style | render only (frames/s) | render and encode (frames/s) |"
+  echo "| --- | --- | --- | --- | --- | --- |"
   build/bench/droplab_render_bench --benchmark_format=csv 2>/dev/null |
     awk -F, 'NR > 1 && $1 ~ /RenderFrame/ {
       # columns: name,iterations,real_time,cpu_time,time_unit,bytes,items,label,error_occurred,error_message,frames_per_second,particles
       split($1, a, "/"); sub("case:", "", a[2]); sub("width:", "", a[3]); sub("encode:", "", a[4]);
+      sub("smooth:", "", a[5]);
       name[0] = "tank"; name[1] = "wetting"; name[2] = "shear";
-      key = a[2] "/" a[3]; fps[key, a[4]] = $11; parts[key] = $12
+      key = a[2] "/" a[3] "/" a[5]; fps[key, a[4]] = $11; parts[key] = $12
       if (!(key in seen)) { seen[key] = 1; order[++n] = key }
     }
     END {
       for (k = 1; k <= n; ++k) {
         split(order[k], b, "/");
-        printf "| %s | %d | %sx%s | %.1f | %.1f |\n", name[b[1]], parts[order[k]], b[2],
-               b[2] == 1280 ? 720 : 1080, fps[order[k], 0], fps[order[k], 1]
+        printf "| %s | %d | %sx%s | %s | %.1f | %.1f |\n", name[b[1]], parts[order[k]], b[2],
+               b[2] == 1280 ? 720 : 1080, b[3] ? "smooth" : "particles", fps[order[k], 0],
+               fps[order[k], 1]
       }
     }'
 } | replace README.md render_speed

@@ -149,6 +149,10 @@ void DeclareRecord(CLI::App& app, Commands& c) {
   s.add_option("--mode", o.mode, "colour by: " + Names(kColourModeNames))
       ->capture_default_str()
       ->check(OneOf(kColourModeNames));
+  s.add_option("--style", o.style,
+               "particles (discs of diameter dx) or smooth (each mode as a continuous field)")
+      ->capture_default_str()
+      ->check(OneOf(kRenderStyleNames));
   s.add_option("--overlay", o.overlays, "comma-separated overlays: " + Names(kOverlayNames))
       ->capture_default_str();
   s.add_option("--png", o.png_dir, "write frame_000000.png ... into this folder")->type_name("DIR");
@@ -194,6 +198,7 @@ void DeclareGui(CLI::App& app, Commands& c) {
   s.add_option("CASE", o.case_path, "case file (cases/*.toml)")->default_str("cases/wetting.toml");
   AddSize(s, o.width, o.height, 2, true);
   s.add_flag("--fullscreen", o.fullscreen, "fill the primary screen");
+  s.add_flag("--play", o.play, "start playing (as Space would) rather than paused");
   AddSet(s, o.overrides);
   s.add_option("--session", o.session,
                "run this session script in the window, in lock-step as droplab session does "

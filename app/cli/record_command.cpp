@@ -44,6 +44,9 @@ View ParseView(const RecordOptions& o, const Case& c) {
   if (!ParseColourMode(o.mode, view.mode))
     throw InputError("--mode: unknown mode '" + o.mode + "'; expected one of " +
                      List(kColourModeNames));
+  if (!ParseRenderStyle(o.style, view.style))
+    throw InputError("--style: unknown style '" + o.style + "'; expected one of " +
+                     List(kRenderStyleNames));
   std::string bad;
   if (!ParseOverlays(o.overlays, view.overlays, bad))
     throw InputError("--overlay: unknown overlay '" + bad +

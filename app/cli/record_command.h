@@ -13,6 +13,7 @@ struct RecordOptions {
   std::string case_path;
   std::vector<std::string> overrides;
   std::string mode = "phase", overlays = "interface,caption", png_dir, mp4_path;
+  std::string style = "particles";  // render/view.h: "particles" or "smooth"
   int fps = 30, threads = 0, width = 1280, height = 720;
   double frame_dt = 0;  // 0: time.output_interval
   std::optional<WorldRect> zoom;

@@ -116,21 +116,32 @@ class Gui {
     int w = 0, h = 0;
     io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
     InterruptGuard guard;
-    double last = glfwGetTime();
+    const double start = glfwGetTime();
+    double last = start;
+    int code = 0;
     while (!window_.ShouldClose()) {
       if (InterruptGuard::Interrupted()) {
-        ImGui::DestroyContext();
-        return ExitCode(RunStatus::kInterrupted);
+        code = ExitCode(RunStatus::kInterrupted);
+        break;
       }
       window_.PollEvents();
       const double now = glfwGetTime();
       io.DeltaTime = static_cast<float>(std::max(now - last, 1e-4));
       last = now;
       Frame(window_.TakeInput());
+      ++frames_;
     }
+    // What the window cost: frames drawn and engine steps, each a second of wall time.
+    const double seconds = std::max(glfwGetTime() - start, 1e-9);
+    const long long steps = engine_.Status().step;
+    std::fprintf(stderr,
+                 "droplab gui: %lld frames and %lld steps in %.1f s: %.1f frames/s, %.0f steps/s\n",
+                 frames_, steps, seconds, frames_ / seconds, steps / seconds);
     ImGui::DestroyContext();
-    return 0;
+    return code;
   }
+
+  void Play() { panels_->SetPlaying(true); }
 
  private:
   void Frame(const WindowInput& in) {
@@ -314,6 +325,7 @@ class Gui {
   std::array<double, 2> last_mouse_{-1, -1};
   bool last_left_ = false;
   bool shown_ = false;
+  long long frames_ = 0;
 };
 
 }  // namespace
@@ -352,6 +364,7 @@ int RunGui(const GuiOptions& o) {
     return kExitError;
   }
   Gui gui(*window, c, o.overrides);
+  if (o.play) gui.Play();
   return gui.Run();
 }
 

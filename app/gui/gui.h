@@ -13,6 +13,7 @@ struct GuiOptions {
   std::string case_path;  // empty: cases/wetting.toml
   int width = 1280, height = 720;
   bool fullscreen = false;
+  bool play = false;  // start playing rather than paused
   std::vector<std::string> overrides;
   std::string session;  // a script: run it in the window
   std::string out = "out/session";

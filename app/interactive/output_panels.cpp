@@ -35,6 +35,19 @@ void Panels::ViewPanel(const EngineStatus& status) {
     ImGui::EndCombo();
   }
   Track("Mode", kColourModeNames[static_cast<int>(view_.mode)]);
+  const char* style = kRenderStyleNames[static_cast<int>(view_.style)];
+  if (ImGui::BeginCombo("Style", style)) {
+    for (size_t k = 0; k < kRenderStyleNames.size(); ++k) {
+      if (ImGui::Selectable(kRenderStyleNames[k],
+                            static_cast<int>(k) == static_cast<int>(view_.style))) {
+        view_.style = static_cast<RenderStyle>(k);
+        Log(std::string("style ") + kRenderStyleNames[k]);
+      }
+      Track(kRenderStyleNames[k], kRenderStyleNames[k]);
+    }
+    ImGui::EndCombo();
+  }
+  Track("Style", kRenderStyleNames[static_cast<int>(view_.style)]);
   const char* zooms[] = {"whole domain", "contact line", "custom"};
   if (ImGui::BeginCombo("Zoom", zooms[zoom_])) {
     for (int k = 0; k < (custom_zoom_ ? 3 : 2); ++k) {

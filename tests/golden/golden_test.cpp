@@ -87,6 +87,7 @@ void CheckCase(const std::string& name) {
 TEST(Golden, Wetting) { CheckCase("wetting"); }
 TEST(Golden, Tank) { CheckCase("tank"); }
 TEST(Golden, Shear) { CheckCase("shear"); }
+TEST(Golden, Smooth) { CheckCase("smooth"); }  // the smooth style (smooth_style.h)
 
 // A small change of physics must show: the wetting drop at 61 degrees instead of 60 differs
 // from the golden frame at 0.265 ms beyond the tolerance.

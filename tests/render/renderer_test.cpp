@@ -2,6 +2,7 @@
 // the interface overlay, and identical bytes for the same snapshot.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -207,6 +208,38 @@ TEST(Renderer, TheCaptionNamesEachWallWhereTheyDiffer) {
   EXPECT_EQ(CaptionText(s, v),
             "tank   t = 0.0000 ms   walls left 45, right 45, bottom 90 (window 80-100) deg   "
             "phase");
+}
+
+// The smooth style fills each phase with its colour to the smoothed colour's 0.5 level, with no
+// gaps between particles, walls solid grey; and it is the same bytes for the same snapshot.
+TEST(Renderer, SmoothStyleFillsThePhasesToTheirInterface) {
+  // The smoothed colour of a straight interface at x = 20: a ramp over the kernel's reach.
+  Snapshot s = Lattice();
+  for (int i = 0; i < s.n_fluid; ++i)
+    s.cbar[i] = std::clamp(0.5 + (s.pos[i].x() - 20) / 6, 0.0, 1.0);
+  View v;
+  v.width = 420;
+  v.height = 240;
+  v.style = RenderStyle::kSmooth;
+  auto r = MakeRenderer(v.width, v.height);
+  ASSERT_TRUE(r);
+  const Frame f = r->Render(s, v);
+  const Camera cam = FitCamera(s, v);
+  // Between particle centres, where discs leave gaps, the field is whole.
+  for (double x : {3.0, 8.0, 13.0}) {
+    EXPECT_EQ(PixelAt(f, cam.ToPixel({x, 10.0})), PhaseColour(0)) << x;
+    EXPECT_EQ(PixelAt(f, cam.ToPixel({40 - x, 10.0})), PhaseColour(1)) << x;
+  }
+  EXPECT_EQ(PixelAt(f, cam.ToPixel({10.0, -0.5})), kWallGrey);
+  // The phases meet at x = 20: along a row, the colour turns within a pixel and a half of it.
+  const double y = cam.ToPixel({0, 10}).y(), at = cam.ToPixel({20, 10}).x();
+  int turn = -1;
+  for (int x = 0; x + 1 < v.width; ++x)
+    if (PixelAt(f, {x + 0.5, y}) != PhaseColour(1) && PixelAt(f, {x + 1.5, y}) == PhaseColour(1) &&
+        x + 1 > cam.ToPixel({15, 0}).x() && x + 1 < cam.ToPixel({25, 0}).x())
+      turn = x + 1;
+  EXPECT_NEAR(turn, at, 1.5) << "ppm " << cam.ppm;
+  EXPECT_EQ(r->Render(s, v).rgba, f.rgba);
 }
 
 TEST(Renderer, ImGuiPanelIsDrawnIntoTheFrame) {
