@@ -199,6 +199,9 @@ void DeclareGui(CLI::App& app, Commands& c) {
   AddSize(s, o.width, o.height, 2, true);
   s.add_flag("--fullscreen", o.fullscreen, "fill the primary screen");
   s.add_flag("--play", o.play, "start playing (as Space would) rather than paused");
+  s.add_option("--style", o.style, "particles or smooth (as the View panel's Style)")
+      ->capture_default_str()
+      ->check(OneOf(kRenderStyleNames));
   AddSet(s, o.overrides);
   s.add_option("--session", o.session,
                "run this session script in the window, in lock-step as droplab session does "

@@ -6,10 +6,12 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <thread>
 
 #include "app/case/case_file.h"
 #include "app/case/run_driver.h"
@@ -85,12 +87,18 @@ Vec2 ToWorld(const Camera& c, double px, double py) {
 
 class Gui {
  public:
-  Gui(GuiWindow& window, const Case& c, const std::vector<std::string>& overrides)
-      : window_(window), engine_(c.params, /*start_paused=*/true) {
+  Gui(GuiWindow& window, const Case& c, const std::vector<std::string>& overrides,
+      RenderStyle style)
+      // A snapshot (and its diagnostics) each 1/30 s: the window shows no more, and each
+      // costs the engine a few ms.
+      : window_(window),
+        engine_(c.params, /*start_paused=*/true, /*publish_while_running=*/true,
+                std::chrono::milliseconds(33)) {
     view_.width = window.width();
     view_.height = window.height();
     view_.overlays[kOverlayInterface] = view_.overlays[kOverlayCaption] = true;
     view_.case_name = c.name;
+    view_.style = style;
     panels_ = std::make_unique<Panels>(engine_, view_);
     panels_->ResetTo(c.path, overrides, c.params);
     panels_->Log("loaded " + c.path);
@@ -130,6 +138,10 @@ class Gui {
       last = now;
       Frame(window_.TakeInput());
       ++frames_;
+      // At most 60 frames a second: the display shows no more (where swapping waits for it,
+      // as on a real screen, this does nothing), and the engine needs the cores.
+      const double left = 1.0 / 60 - (glfwGetTime() - now);
+      if (left > 0) std::this_thread::sleep_for(std::chrono::duration<double>(left));
     }
     // What the window cost: frames drawn and engine steps, each a second of wall time.
     const double seconds = std::max(glfwGetTime() - start, 1e-9);
@@ -363,7 +375,13 @@ int RunGui(const GuiOptions& o) {
     std::fprintf(stderr, "droplab gui: %s\n", e.what());
     return kExitError;
   }
-  Gui gui(*window, c, o.overrides);
+  RenderStyle style = RenderStyle::kParticles;
+  if (!ParseRenderStyle(o.style, style)) {
+    std::fprintf(stderr, "droplab gui: --style %s: expected particles or smooth\n",
+                 o.style.c_str());
+    return kExitError;
+  }
+  Gui gui(*window, c, o.overrides, style);
   if (o.play) gui.Play();
   return gui.Run();
 }

@@ -14,6 +14,7 @@ struct GuiOptions {
   int width = 1280, height = 720;
   bool fullscreen = false;
   bool play = false;  // start playing rather than paused
+  std::string style = "particles";  // render/view.h
   std::vector<std::string> overrides;
   std::string session;  // a script: run it in the window
   std::string out = "out/session";

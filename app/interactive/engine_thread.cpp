@@ -11,12 +11,14 @@ namespace {
 using Clock = std::chrono::steady_clock;
 }
 
-EngineThread::EngineThread(Params params, bool start_paused, bool publish_while_running)
+EngineThread::EngineThread(Params params, bool start_paused, bool publish_while_running,
+                           std::chrono::milliseconds publish_every)
     : solver_(std::make_unique<Solver>(params)),
       driver_(*solver_, 0),
       params_copy_(params),
       paused_(start_paused),
-      publish_while_running_(publish_while_running) {
+      publish_while_running_(publish_while_running),
+      publish_every_(publish_every) {
   latest_ = TakeSnapshot(*solver_);
   status_.paused = paused_;
   thread_ = std::thread([this] { Loop(); });
@@ -100,7 +102,7 @@ void EngineThread::Apply(const EngineCommand& c) {
 
 void EngineThread::Publish(bool force) {
   const auto now = Clock::now();
-  if (!force && now - last_publish_ < std::chrono::milliseconds(10)) return;
+  if (!force && now - last_publish_ < publish_every_) return;
   last_publish_ = now;
   Snapshot snap = TakeSnapshot(*solver_);  // copied outside the lock, swapped in under it
   Diagnostics d = Measure(*solver_);

@@ -44,15 +44,17 @@ class EngineThread {
  public:
   // Starts paused or running; it pauses by itself at time.end. With `publish_while_running`
   // off, snapshots are published only when the engine pauses or single-steps (a lock-step
-  // caller needs no more, and the measuring costs a few ms).
-  EngineThread(Params params, bool start_paused, bool publish_while_running = true);
+  // caller needs no more, and the measuring costs a few ms); on, at most every
+  // `publish_every` of wall time.
+  EngineThread(Params params, bool start_paused, bool publish_while_running = true,
+               std::chrono::milliseconds publish_every = std::chrono::milliseconds(10));
   ~EngineThread();  // stops and joins
 
   // Throws std::invalid_argument for a kSet of a key without a live setter.
   void Send(EngineCommand c);
   EngineStatus Status() const;
   // The newest snapshot (a copy); published after every step while paused or single-stepping,
-  // and at most every 10 ms of wall time while running.
+  // and at most every `publish_every` of wall time while running.
   Snapshot LatestSnapshot() const;
   // Waits until the engine has applied every command sent so far and is paused.
   void WaitIdle();
@@ -77,6 +79,7 @@ class EngineThread {
   int pending_steps_ = 0;
   bool republish_ = true;
   bool publish_while_running_;  // the snapshot and status lag the solver: publish before idling
+  std::chrono::milliseconds publish_every_;
   std::optional<double> run_until_;
   std::chrono::steady_clock::time_point last_publish_{};
   std::thread thread_;
