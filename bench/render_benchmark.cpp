@@ -45,6 +45,9 @@ void RenderFrame(benchmark::State& bench) {
     bench.SkipWithError(error.c_str());
     return;
   }
+  // One frame first: the smooth style compiles its shaders on its first frame (the particle
+  // style in Create), and the table is of frames after that.
+  renderer->Render(snap, view);
   for (auto _ : bench) {
     const droplab::Frame f = renderer->Render(snap, view);
     if (mp4) mp4->Write(f.rgba);

@@ -4,24 +4,25 @@
 
 namespace droplab {
 
-bool ParseColourMode(const std::string& name, ColourMode& mode) {
-  for (size_t k = 0; k < kColourModeNames.size(); ++k) {
-    if (name == kColourModeNames[k]) {
-      mode = static_cast<ColourMode>(k);
+namespace {
+template <typename Names, typename Enum>
+bool ParseName(const Names& names, const std::string& name, Enum& out) {
+  for (size_t k = 0; k < names.size(); ++k) {
+    if (name == names[k]) {
+      out = static_cast<Enum>(k);
       return true;
     }
   }
   return false;
 }
+}  // namespace
+
+bool ParseColourMode(const std::string& name, ColourMode& mode) {
+  return ParseName(kColourModeNames, name, mode);
+}
 
 bool ParseRenderStyle(const std::string& name, RenderStyle& style) {
-  for (size_t k = 0; k < kRenderStyleNames.size(); ++k) {
-    if (name == kRenderStyleNames[k]) {
-      style = static_cast<RenderStyle>(k);
-      return true;
-    }
-  }
-  return false;
+  return ParseName(kRenderStyleNames, name, style);
 }
 
 bool ParseOverlays(const std::string& list, std::array<bool, kOverlayCount>& on, std::string& bad) {

@@ -89,4 +89,10 @@ std::vector<SweepRun> ExpandSweep(const std::vector<SweepAxis>& axes) {
   return runs;
 }
 
+std::vector<std::string> SplitCsvLine(const std::string& line) {
+  std::vector<std::string> cells = Split(line, ',');
+  if (line.empty()) cells.clear();
+  return cells;
+}
+
 }  // namespace droplab

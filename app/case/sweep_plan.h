@@ -28,4 +28,8 @@ SweepAxis ParseSweepSet(const std::string& text);
 // Every combination, first axis slowest; throws InputError beyond kMaxSweepRuns.
 std::vector<SweepRun> ExpandSweep(const std::vector<SweepAxis>& axes);
 
+// The cells of a line of sweep_runs.csv or sweep.csv: split at every comma, a trailing comma
+// ending in an empty cell. Neither file quotes: no value can hold a comma (ParseSweepSet).
+std::vector<std::string> SplitCsvLine(const std::string& line);
+
 }  // namespace droplab

@@ -70,15 +70,6 @@ bool Done(const std::string& run_dir) {
   }
 }
 
-std::vector<std::string> SplitCsv(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream in(line);
-  std::string cell;
-  while (std::getline(in, cell, ',')) out.push_back(cell);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
-
 void WritePlan(const std::string& dir, const std::vector<SweepAxis>& axes,
                const std::vector<SweepRun>& runs) {
   std::string text;
@@ -98,12 +89,12 @@ std::vector<SweepAxis> ReadPlan(const std::string& dir, std::vector<SweepRun>& r
   std::string line;
   std::getline(in, line);
   std::vector<SweepAxis> axes;
-  for (const std::string& key : SplitCsv(line)) axes.push_back({key, {}});
+  for (const std::string& key : SplitCsvLine(line)) axes.push_back({key, {}});
   if (axes.empty()) throw InputError(path + ":1: expected the swept keys");
   int row = 1;
   while (std::getline(in, line)) {
     ++row;
-    const std::vector<std::string> values = SplitCsv(line);
+    const std::vector<std::string> values = SplitCsvLine(line);
     if (values.size() != axes.size())
       throw InputError(path + ":" + std::to_string(row) + ": expected " +
                        std::to_string(axes.size()) + " values");

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "app/case/parameter_table.h"
+#include "app/case/sweep_plan.h"
 #include "engine/diagnostics.h"
 #include "plot/chart.h"
 
@@ -43,18 +44,10 @@ Table ReadTable(const std::string& path) {
   Table t;
   t.path = path;
   std::string line;
-  const auto split = [](const std::string& l) {
-    std::vector<std::string> cells;
-    std::stringstream ss(l);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) cells.push_back(cell);
-    if (!l.empty() && l.back() == ',') cells.emplace_back();
-    return cells;
-  };
   if (!std::getline(in, line)) throw std::runtime_error(path + ": empty, expected a header row");
-  t.header = split(line);
+  t.header = SplitCsvLine(line);
   while (std::getline(in, line))
-    if (!line.empty()) t.rows.push_back(split(line));
+    if (!line.empty()) t.rows.push_back(SplitCsvLine(line));
   return t;
 }
 

@@ -22,46 +22,6 @@ std::string Shown(double v) {
   return buf;
 }
 
-TEST(Panels, ParameterSlidersComeFromTheTable) {
-  const Case c = LoadCase(test::CasePath("shear"));  // has an event, so every slider is live
-  EngineThread engine(c.params, /*start_paused=*/true);
-  View view;
-  Panels panels(engine, view);
-  panels.ResetTo(c.path, {}, c.params);
-
-  ImGui::CreateContext();
-  ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = nullptr;
-  io.DisplaySize = ImVec2(1280, 720);
-  unsigned char* pixels = nullptr;
-  int w = 0, h = 0;
-  io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
-  ImGui::NewFrame();
-  panels.Draw(engine.Status(), Diagnostics{});
-  ImGui::Render();
-
-  int sliders = 0;
-  for (const Key& k : CaseKeys()) {
-    if (!k.widget || (k.shown && !k.shown(c.params))) continue;
-    ++sliders;
-    SCOPED_TRACE(k.path);
-    const Widget& widget = *k.widget;
-    const auto it = panels.widgets().find(widget.label);
-    ASSERT_NE(it, panels.widgets().end()) << "no slider " << widget.label;
-    const WidgetInfo& shown = it->second;
-    EXPECT_TRUE(shown.slider);
-    EXPECT_EQ(shown.v_min, widget.min);
-    EXPECT_EQ(shown.v_max, widget.max);
-    EXPECT_EQ(shown.value, Shown(std::get<double>(k.get(c, 0)) * widget.scale));
-    // Both ends of the slider are values the loader takes.
-    EXPECT_TRUE(k.range.Contains(widget.min / widget.scale)) << k.range.Text();
-    EXPECT_TRUE(k.range.Contains(widget.max / widget.scale)) << k.range.Text();
-  }
-  // contact angle, advancing and receding angles, surface tension, shear peak, damping, spacing
-  EXPECT_EQ(sliders, 7);
-  ImGui::DestroyContext();
-}
-
 // Draws the panels once for a case and returns the labels of the widgets shown.
 std::map<std::string, WidgetInfo> DrawnWidgets(const Case& c, EngineThread& engine) {
   View view;
@@ -80,6 +40,32 @@ std::map<std::string, WidgetInfo> DrawnWidgets(const Case& c, EngineThread& engi
   std::map<std::string, WidgetInfo> shown = panels.widgets();
   ImGui::DestroyContext();
   return shown;
+}
+
+TEST(Panels, ParameterSlidersComeFromTheTable) {
+  const Case c = LoadCase(test::CasePath("shear"));  // has an event, so every slider is live
+  EngineThread engine(c.params, /*start_paused=*/true);
+  const std::map<std::string, WidgetInfo> widgets = DrawnWidgets(c, engine);
+
+  int sliders = 0;
+  for (const Key& k : CaseKeys()) {
+    if (!k.widget || (k.shown && !k.shown(c.params))) continue;
+    ++sliders;
+    SCOPED_TRACE(k.path);
+    const Widget& widget = *k.widget;
+    const auto it = widgets.find(widget.label);
+    ASSERT_NE(it, widgets.end()) << "no slider " << widget.label;
+    const WidgetInfo& shown = it->second;
+    EXPECT_TRUE(shown.slider);
+    EXPECT_EQ(shown.v_min, widget.min);
+    EXPECT_EQ(shown.v_max, widget.max);
+    EXPECT_EQ(shown.value, Shown(std::get<double>(k.get(c, 0)) * widget.scale));
+    // Both ends of the slider are values the loader takes.
+    EXPECT_TRUE(k.range.Contains(widget.min / widget.scale)) << k.range.Text();
+    EXPECT_TRUE(k.range.Contains(widget.max / widget.scale)) << k.range.Text();
+  }
+  // contact angle, advancing and receding angles, surface tension, shear peak, damping, spacing
+  EXPECT_EQ(sliders, 7);
 }
 
 // A tank whose side walls differ from its floor gets sliders per wall, each starting at that
