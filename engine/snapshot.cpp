@@ -11,6 +11,7 @@ Snapshot TakeSnapshot(const Solver& solver) {
   snap.n_fluid = s.n_fluid;
   snap.dx = p.dx;
   snap.h = p.h();
+  snap.main_phase = p.main_phase;
   for (const Phase& ph : p.phases) {
     snap.phase_names.push_back(ph.name);
     snap.rest_density.push_back(ph.rest_density);

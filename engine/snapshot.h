@@ -18,6 +18,7 @@ struct Snapshot {
   double dx = 0, h = 0;
   Vec2 domain_min = Vec2::Zero(), domain_max = Vec2::Zero();
   std::vector<std::string> phase_names;
+  int main_phase = 0;                // the phase with colour 1 (Params::main_phase)
   std::vector<double> rest_density;  // by phase
   std::vector<Vec2> pos, vel, normal, accel_surface;
   std::vector<double> pressure, rho, cbar, curvature;

@@ -42,11 +42,17 @@ WorldRect DomainWithWalls(const Snapshot& s) {
   return r;
 }
 
-Camera FitCamera(const Snapshot& snap, const View& view) {
-  const WorldRect r = view.zoom ? *view.zoom : DomainWithWalls(snap);
+PixelRect DrawingArea(const View& view) {
   const double top = view.overlays[kOverlayCaption] ? kCaptionMargin : 0;
   const double right = IsScalar(view.mode) ? kBarMargin + view.bar_inset : 0;
-  const double aw = std::max(1.0, view.width - right), ah = std::max(1.0, view.height - top);
+  return {0, top, view.width - right, static_cast<double>(view.height)};
+}
+
+Camera FitCamera(const Snapshot& snap, const View& view) {
+  const WorldRect r = view.zoom ? *view.zoom : DomainWithWalls(snap);
+  const PixelRect area = DrawingArea(view);
+  const double top = area.y0;
+  const double aw = std::max(1.0, area.x1), ah = std::max(1.0, area.y1 - top);
   Camera c;
   c.ppm = std::min(aw / (r.x1 - r.x0), ah / (r.y1 - r.y0));
   c.x0 = r.x0;
@@ -79,29 +85,35 @@ ColourScale ScaleFor(const Snapshot& s, const View& v) {
   }
 }
 
+double ScalarField(const Snapshot& s, int i, ColourMode mode) {
+  switch (mode) {
+    case ColourMode::kCurvature:
+      return s.curvature[i];
+    case ColourMode::kPressure:
+      return s.pressure[i];
+    case ColourMode::kSpeed:
+      return s.vel[i].norm();
+    case ColourMode::kColour:
+      return s.cbar[i];
+    case ColourMode::kDensity:
+      return s.rho[i] / s.rest_density[s.phase[i]] - 1;
+    default:
+      return 0;
+  }
+}
+
 Rgb ParticleColour(const Snapshot& s, int i, const View& v, const ColourScale& sc) {
   if (s.wall[i] && v.mode != ColourMode::kColour) return kWallGrey;
-  const auto scalar = [&](double x) {
-    if (sc.diverging) return Diverging(x / sc.hi);
-    return Sequential((x - sc.lo) / (sc.hi - sc.lo));
-  };
   switch (v.mode) {
     case ColourMode::kPhase:
       return PhaseColour(s.phase[i]);
     case ColourMode::kNormal:
       return s.reliable[i] ? Cyclic(std::atan2(s.normal[i].y(), s.normal[i].x())) : kDimmed;
-    case ColourMode::kCurvature:
-      return scalar(s.curvature[i]);
-    case ColourMode::kPressure:
-      return scalar(s.pressure[i]);
-    case ColourMode::kSpeed:
-      return scalar(s.vel[i].norm());
-    case ColourMode::kColour:
-      return scalar(s.cbar[i]);
-    case ColourMode::kDensity:
-      return scalar(s.rho[i] / s.rest_density[s.phase[i]] - 1);
+    default: {
+      const double x = ScalarField(s, i, v.mode);
+      return sc.diverging ? Diverging(x / sc.hi) : Sequential((x - sc.lo) / (sc.hi - sc.lo));
+    }
   }
-  return kDimmed;
 }
 
 struct FrameRenderer::Impl {
@@ -203,7 +215,7 @@ Frame FrameRenderer::Render(const Snapshot& s, const View& v, const ImDrawData* 
   const WorldRect r = v.zoom ? *v.zoom : DomainWithWalls(s);
   ScissorTo(v, cam, r);
   if (v.style == RenderStyle::kSmooth && !m.smooth && !m.smooth_failed) {
-    m.smooth = SmoothStyle::Create(v.width, v.height);
+    m.smooth = SmoothStyle::Create();
     m.smooth_failed = !m.smooth;
     if (m.smooth_failed)
       std::fprintf(stderr,

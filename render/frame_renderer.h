@@ -30,13 +30,23 @@ struct ColourScale {
 ColourScale ScaleFor(const Snapshot& snap, const View& view);
 // The colour of particle i in the view's mode.
 Rgb ParticleColour(const Snapshot& snap, int i, const View& view, const ColourScale& scale);
+// Particle i's value of a scalar mode's field (curvature, pressure, speed, smoothed colour,
+// density error); 0 in the phase and normal modes.
+double ScalarField(const Snapshot& snap, int i, ColourMode mode);
 
 // Where the world lands in the frame (pixels, y down), after margins for caption and bar.
 struct Camera {
   double x0 = 0, y1 = 0;          // world point at pixel (ox, oy)
   double ox = 0, oy = 0, ppm = 1;  // pixel offset and pixels per metre
   Vec2 ToPixel(const Vec2& w) const { return {ox + (w.x() - x0) * ppm, oy + (y1 - w.y()) * ppm}; }
+  Vec2 ToWorld(const Vec2& p) const { return {x0 + (p.x() - ox) / ppm, y1 - (p.y() - oy) / ppm}; }
 };
+// The frame's pixels the domain is fitted into: below the caption, left of the colour bar
+// (and of the panels it keeps clear of, View::bar_inset). Pixels, y down, x0 = 0, y1 = height.
+struct PixelRect {
+  double x0, y0, x1, y1;
+};
+PixelRect DrawingArea(const View& view);
 Camera FitCamera(const Snapshot& snap, const View& view);
 WorldRect DomainWithWalls(const Snapshot& snap);
 

@@ -94,28 +94,16 @@ void Uniform(GLuint program, const char* name, const Rgb& c) {
 }  // namespace
 
 float MapPosition(const Snapshot& s, int i, const View& v, const ColourScale& sc) {
-  const auto scalar = [&](double x) {
-    const double t = sc.diverging ? 0.5 * (x / sc.hi + 1) : (x - sc.lo) / (sc.hi - sc.lo);
-    return static_cast<float>(std::clamp(t, 0.0, 1.0));
-  };
-  switch (v.mode) {
-    case ColourMode::kCurvature:
-      return scalar(s.curvature[i]);
-    case ColourMode::kPressure:
-      return scalar(s.pressure[i]);
-    case ColourMode::kSpeed:
-      return scalar(s.vel[i].norm());
-    case ColourMode::kDensity:
-      return scalar(s.rho[i] / s.rest_density[s.phase[i]] - 1);
-    default:
-      return static_cast<float>(s.cbar[i]);
-  }
+  if (v.mode == ColourMode::kPhase || v.mode == ColourMode::kNormal ||
+      v.mode == ColourMode::kColour)
+    return static_cast<float>(s.cbar[i]);  // the colour map's own range, 0 to 1
+  const double x = ScalarField(s, i, v.mode);
+  const double t = sc.diverging ? 0.5 * (x / sc.hi + 1) : (x - sc.lo) / (sc.hi - sc.lo);
+  return static_cast<float>(std::clamp(t, 0.0, 1.0));
 }
 
-std::unique_ptr<SmoothStyle> SmoothStyle::Create(int width, int height) {
+std::unique_ptr<SmoothStyle> SmoothStyle::Create() {
   std::unique_ptr<SmoothStyle> r(new SmoothStyle());
-  r->width_ = width;
-  r->height_ = height;
   r->splat_ = CompileProgram(kSplatVs, kSplatFs);
   r->normalize_ = CompileProgram(kScreenVs, kNormalizeFs);
   bool ok = r->splat_ && r->normalize_;
@@ -130,7 +118,7 @@ std::unique_ptr<SmoothStyle> SmoothStyle::Create(int width, int height) {
   glGenTextures(1, &r->field_);
   glGenFramebuffers(1, &r->accum_fbo_);
   glGenFramebuffers(1, &r->field_fbo_);
-  if (!r->Resize(width, height)) return nullptr;
+  if (!r->Resize(1, 1)) return nullptr;  // the buffers can be had; Draw sizes them
   glGenTextures(1, &r->lut_);
   return r;
 }
@@ -164,34 +152,31 @@ bool SmoothStyle::Resize(int width, int height) {
 
 void SmoothStyle::Draw(const Snapshot& s, const View& v, const Camera& cam,
                        const ColourScale& scale, GLuint vao, GLuint vbo) {
-  // The map of this mode as a 256-entry texture (the same colours the particle style uses).
-  std::vector<std::uint8_t> lut(256 * 3);
-  for (int k = 0; k < 256; ++k) {
-    const double t = k / 255.0;
-    Rgb c = Sequential(t);
-    if (v.mode == ColourMode::kNormal)
-      c = Cyclic((t - 0.5) * 2 * std::numbers::pi);
-    else if (scale.diverging)
-      c = Diverging(2 * t - 1);
-    std::copy(c.begin(), c.end(), lut.begin() + 3 * k);
+  // The map of this mode as a 256-entry texture (the same colours the particle style uses),
+  // made again only when the map changes.
+  const int map = v.mode == ColourMode::kNormal ? 2 : scale.diverging ? 1 : 0;
+  if (map != lut_map_) {
+    std::vector<std::uint8_t> lut(256 * 3);
+    for (int k = 0; k < 256; ++k) {
+      const double t = k / 255.0;
+      const Rgb c = map == 2   ? Cyclic((t - 0.5) * 2 * std::numbers::pi)
+                    : map == 1 ? Diverging(2 * t - 1)
+                               : Sequential(t);
+      std::copy(c.begin(), c.end(), lut.begin() + 3 * k);
+    }
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, lut_);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, 256, 1, 0, GL_RGB, GL_UNSIGNED_BYTE, lut.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glActiveTexture(GL_TEXTURE0);
+    lut_map_ = map;
   }
-  glActiveTexture(GL_TEXTURE1);
-  glBindTexture(GL_TEXTURE_2D, lut_);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, 256, 1, 0, GL_RGB, GL_UNSIGNED_BYTE, lut.data());
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glActiveTexture(GL_TEXTURE0);
-
-  // The main phase is the one whose particles' smoothed colour is mostly above one half.
-  std::vector<double> sum(s.phase_names.size(), 0.0), count(s.phase_names.size(), 0.0);
-  for (int i = 0; i < s.n_fluid; ++i) sum[s.phase[i]] += s.cbar[i], count[s.phase[i]] += 1;
-  int main = 0;
-  for (size_t p = 0; p < sum.size(); ++p)
-    if (count[p] > 0 && sum[p] / count[p] > (count[main] > 0 ? sum[main] / count[main] : -1))
-      main = static_cast<int>(p);
-  const int other = main == 0 && sum.size() > 1 ? 1 : 0;
+  // The phases either side of the 0.5 level: the main one, and the other (of two).
+  const int main = s.main_phase;
+  const int other = main == 0 && s.phase_names.size() > 1 ? 1 : 0;
 
   // The sums are smooth on the kernel's scale, so they are added up on a coarser grid, a
   // texel about 0.75 dx across, and filtered back up: the splats' cost falls with the square
@@ -200,9 +185,9 @@ void SmoothStyle::Draw(const Snapshot& s, const View& v, const Camera& cam,
   const int aw = (v.width + k - 1) / k, ah = (v.height + k - 1) / k;
   if (!Resize(aw, ah)) return;
 
-  // Splats: a quad a particle, walls and fluid alike, in index order, each its centre on the
-  // coarse grid (texel (i, j) covers the frame's pixels [i k, (i + 1) k) from the left and
-  // [j k, (j + 1) k) from the bottom, as gl_FragCoord counts them) and its value.
+  // Splats: a point sprite a particle, walls and fluid alike, in index order, each its centre on
+  // the coarse grid (texel (i, j) covers the frame's pixels [i k, (i + 1) k) from the left and [j
+  // k, (j + 1) k) from the bottom, as gl_FragCoord counts them) and its value.
   std::vector<float> splats;
   splats.reserve(static_cast<size_t>(s.size()) * 5);
   for (int i = 0; i < s.size(); ++i) {

@@ -16,7 +16,7 @@ namespace droplab {
 class SmoothStyle {
  public:
   // nullptr when the shaders or the float buffer cannot be had (GL 3.3 has both).
-  static std::unique_ptr<SmoothStyle> Create(int width, int height);
+  static std::unique_ptr<SmoothStyle> Create();
   ~SmoothStyle();
   // Draws into the bound framebuffer, inside the scissor rectangle the caller set.
   void Draw(const Snapshot& s, const View& v, const Camera& cam, const ColourScale& scale,
@@ -25,7 +25,8 @@ class SmoothStyle {
  private:
   SmoothStyle() = default;
   bool Resize(int width, int height);  // the coarse buffer of the sums
-  int width_ = 0, height_ = 0, grid_width_ = 0, grid_height_ = 0;
+  int grid_width_ = 0, grid_height_ = 0;
+  int lut_map_ = -1;  // which map lut_ holds: 0 sequential, 1 diverging, 2 cyclic
   GLuint splat_ = 0, normalize_ = 0, resolve_[3] = {0, 0, 0}, lut_ = 0;
   GLuint accum_ = 0, accum_fbo_ = 0;  // the sums, float, on the coarse grid
   GLuint field_ = 0, field_fbo_ = 0;  // the sums divided, 8-bit, filtered up by the resolve

@@ -73,20 +73,31 @@ std::vector<SweepRun> ExpandSweep(const std::vector<SweepAxis>& axes) {
   if (total > kMaxSweepRuns)
     throw InputError("--set: the lists make " + std::to_string(static_cast<long long>(total)) +
                      " runs, more than " + std::to_string(kMaxSweepRuns));
-  std::vector<SweepRun> runs(1);
+  std::vector<std::vector<std::string>> combinations(1);
+  std::vector<std::string> keys;
   for (const SweepAxis& a : axes) {
-    std::vector<SweepRun> next;
-    for (const SweepRun& r : runs)
+    keys.push_back(a.key);
+    std::vector<std::vector<std::string>> next;
+    for (const std::vector<std::string>& c : combinations)
       for (const std::string& v : a.values) {
-        SweepRun n = r;
-        n.name += (n.name.empty() ? "" : ",") + a.key + "=" + v;
-        n.overrides.push_back(a.key + "=" + v);
-        n.values.push_back(v);
-        next.push_back(std::move(n));
+        next.push_back(c);
+        next.back().push_back(v);
       }
-    runs = std::move(next);
+    combinations = std::move(next);
   }
+  std::vector<SweepRun> runs;
+  for (const std::vector<std::string>& c : combinations) runs.push_back(RunOf(keys, c));
   return runs;
+}
+
+SweepRun RunOf(const std::vector<std::string>& keys, const std::vector<std::string>& values) {
+  SweepRun r;
+  for (size_t a = 0; a < keys.size(); ++a) {
+    r.name += (a ? "," : "") + keys[a] + "=" + values[a];
+    r.overrides.push_back(keys[a] + "=" + values[a]);
+  }
+  r.values = values;
+  return r;
 }
 
 std::vector<std::string> SplitCsvLine(const std::string& line) {

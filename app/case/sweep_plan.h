@@ -25,6 +25,8 @@ constexpr size_t kMaxSweepRuns = 10000;
 
 // Parses "KEY=LIST"; throws InputError naming the option and what was expected.
 SweepAxis ParseSweepSet(const std::string& text);
+// The run of these values, one a key: its folder's name and its overrides.
+SweepRun RunOf(const std::vector<std::string>& keys, const std::vector<std::string>& values);
 // Every combination, first axis slowest; throws InputError beyond kMaxSweepRuns.
 std::vector<SweepRun> ExpandSweep(const std::vector<SweepAxis>& axes);
 

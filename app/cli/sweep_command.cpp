@@ -70,6 +70,14 @@ bool Done(const std::string& run_dir) {
   }
 }
 
+// The runs (by index) whose summary does not say done: what a sweep started again still runs.
+std::vector<size_t> NotDone(const std::string& dir, const std::vector<SweepRun>& runs) {
+  std::vector<size_t> todo;
+  for (size_t k = 0; k < runs.size(); ++k)
+    if (!Done(dir + "/" + runs[k].name)) todo.push_back(k);
+  return todo;
+}
+
 void WritePlan(const std::string& dir, const std::vector<SweepAxis>& axes,
                const std::vector<SweepRun>& runs) {
   std::string text;
@@ -88,8 +96,9 @@ std::vector<SweepAxis> ReadPlan(const std::string& dir, std::vector<SweepRun>& r
   if (!in) throw InputError(path + ": cannot open the sweep's plan (is " + dir + " a sweep?)");
   std::string line;
   std::getline(in, line);
+  const std::vector<std::string> keys = SplitCsvLine(line);
   std::vector<SweepAxis> axes;
-  for (const std::string& key : SplitCsvLine(line)) axes.push_back({key, {}});
+  for (const std::string& key : keys) axes.push_back({key, {}});
   if (axes.empty()) throw InputError(path + ":1: expected the swept keys");
   int row = 1;
   while (std::getline(in, line)) {
@@ -98,13 +107,7 @@ std::vector<SweepAxis> ReadPlan(const std::string& dir, std::vector<SweepRun>& r
     if (values.size() != axes.size())
       throw InputError(path + ":" + std::to_string(row) + ": expected " +
                        std::to_string(axes.size()) + " values");
-    SweepRun r;
-    for (size_t a = 0; a < axes.size(); ++a) {
-      r.name += (a ? "," : "") + axes[a].key + "=" + values[a];
-      r.overrides.push_back(axes[a].key + "=" + values[a]);
-    }
-    r.values = values;
-    runs.push_back(std::move(r));
+    runs.push_back(RunOf(keys, values));
   }
   return axes;
 }
@@ -232,9 +235,7 @@ int RunHere(const SweepOptions& o, const std::string& case_path, const std::stri
   const int cores = std::max(1u, std::thread::hardware_concurrency());
   const int threads = o.threads > 0 ? o.threads : std::max(1, cores / o.jobs);
   const std::string self = SelfPath();
-  std::vector<size_t> todo;
-  for (size_t k = 0; k < runs.size(); ++k)
-    if (!Done(dir + "/" + runs[k].name)) todo.push_back(k);
+  const std::vector<size_t> todo = NotDone(dir, runs);
   std::fprintf(stderr, "sweep: %zu runs, %zu done already; %d at a time, %d thread%s each\n",
                runs.size(), runs.size() - todo.size(), o.jobs, threads, threads > 1 ? "s" : "");
 
@@ -302,9 +303,7 @@ int SubmitToSlurm(const SweepOptions& o, const std::string& sbatch, const std::s
                   const std::string& dir, const std::vector<SweepRun>& runs) {
   const int threads = o.threads > 0 ? o.threads : 1;
   const std::string self = SelfPath();
-  std::vector<size_t> todo;
-  for (size_t k = 0; k < runs.size(); ++k)
-    if (!Done(dir + "/" + runs[k].name)) todo.push_back(k);
+  const std::vector<size_t> todo = NotDone(dir, runs);
   if (todo.empty()) {
     WriteSweepCsv(dir);
     std::fprintf(stderr, "sweep: all %zu runs are done already; nothing submitted\n", runs.size());

@@ -76,12 +76,7 @@ struct Sweep {
   std::string dir;
   Table plan, table;                 // sweep_runs.csv, sweep.csv
   std::vector<std::string> varying;  // swept keys with more than one value
-  std::string RunName(size_t r) const {
-    std::string name;
-    for (size_t a = 0; a < plan.header.size(); ++a)
-      name += (a ? "," : "") + plan.header[a] + "=" + plan.rows[r][a];
-    return name;
-  }
+  std::string RunName(size_t r) const { return RunOf(plan.header, plan.rows[r]).name; }
   // The values of the varying keys other than `except`, as a legend shows them: each key by
   // its last part ("contact_angle = 60").
   std::string Group(size_t r, const std::string& except) const {

@@ -23,7 +23,6 @@
 #include "engine/reference.h"
 #include "render/font.h"
 #include "render/frame_renderer.h"
-#include "render/overlays.h"
 
 namespace droplab {
 namespace {
@@ -75,14 +74,9 @@ void MapKeys(ImGuiIO& io) {
 // and pan act on it, so the point under the cursor stays under it.
 WorldRect Visible(const Snapshot& s, const View& v) {
   const Camera c = FitCamera(s, v);
-  const double top = v.overlays[kOverlayCaption] ? kCaptionMargin : 0;
-  const double right = v.width - (IsScalar(v.mode) ? kBarMargin + v.bar_inset : 0);
-  return {c.x0 + (0 - c.ox) / c.ppm, c.y1 - (v.height - c.oy) / c.ppm,
-          c.x0 + (right - c.ox) / c.ppm, c.y1 - (top - c.oy) / c.ppm};
-}
-
-Vec2 ToWorld(const Camera& c, double px, double py) {
-  return {c.x0 + (px - c.ox) / c.ppm, c.y1 - (py - c.oy) / c.ppm};
+  const PixelRect area = DrawingArea(v);
+  const Vec2 lo = c.ToWorld({area.x0, area.y1}), hi = c.ToWorld({area.x1, area.y0});
+  return {lo.x(), lo.y(), hi.x(), hi.y()};
 }
 
 class Gui {
@@ -102,7 +96,6 @@ class Gui {
     panels_ = std::make_unique<Panels>(engine_, view_);
     panels_->ResetTo(c.path, overrides, c.params);
     panels_->Log("loaded " + c.path);
-    t_end_ = c.params.t_end;
   }
 
   int Run() {
@@ -173,24 +166,23 @@ class Gui {
     for (unsigned c : in.chars) io.AddInputCharacter(c);
 
     ImGui::NewFrame();
+    snapshot_ = engine_.LatestSnapshot();
     const EngineStatus status = engine_.Status();
     const Params p = engine_.CurrentParams();
-    panels_->Draw(status, ReferenceAnswers(p, MainParticles()));
+    panels_->Draw(status, ReferenceAnswers(p, MainParticles(snapshot_)));
     HelpPanel();
     const bool mouse_free = !io.WantCaptureMouse;
     if (mouse_free) Hover(in);
     ImGui::Render();
     if (!io.WantCaptureKeyboard) Keys(in);
     if (mouse_free) Camera(in);
-    DriveEngine(status);
+    DriveEngine(status, p.t_end);
     if (const auto request = panels_->TakeRecordRequest())
       panels_->SetRecording(false, 0,
                             "recording is for sessions and droplab record, whose frames keep "
                             "simulated time; the window draws at the display's rate");
 
-    snapshot_ = engine_.LatestSnapshot();
     SetCaption(view_, p);
-    view_.bar_inset = panels_->show_panels() ? static_cast<int>(panels_->right_column_width()) : 0;
     const droplab::Frame f = renderer_->Render(
         snapshot_, view_, panels_->show_panels() ? ImGui::GetDrawData() : nullptr);
     window_.Present(f);
@@ -203,14 +195,11 @@ class Gui {
     last_left_ = in.left_down;
   }
 
-  int MainParticles() {
-    if (main_particles_ < 0) {
-      const Snapshot s = engine_.LatestSnapshot();
-      const int main = engine_.CurrentParams().main_phase;
-      main_particles_ = 0;
-      for (int i = 0; i < s.n_fluid; ++i) main_particles_ += s.phase[i] == main;
-    }
-    return main_particles_;
+  // The main phase's particles, whose area the drop's reference answers take.
+  static int MainParticles(const Snapshot& s) {
+    int n = 0;
+    for (int i = 0; i < s.n_fluid; ++i) n += s.phase[i] == s.main_phase;
+    return n;
   }
 
   void Resize() {
@@ -241,7 +230,7 @@ class Gui {
     const Snapshot& s = snapshot_;
     if (s.size() == 0 || in.mouse_x < 0 || in.left_down) return;
     const droplab::Camera cam = FitCamera(s, view_);
-    const Vec2 at = ToWorld(cam, in.mouse_x, in.mouse_y);
+    const Vec2 at = cam.ToWorld({in.mouse_x, in.mouse_y});
     int best = -1;
     double best_d2 = 0.25 * s.dx * s.dx * 1.44;  // within 0.6 dx: the particle's own disc
     for (int i = 0; i < s.size(); ++i) {
@@ -272,10 +261,7 @@ class Gui {
         engine_.Send({EngineCommand::kStep});
         panels_->Log("step");
       }
-      if (k == GLFW_KEY_R) {
-        panels_->Reset();
-        main_particles_ = -1;
-      }
+      if (k == GLFW_KEY_R) panels_->Reset();
       if (k == GLFW_KEY_F) panels_->SetCustomZoom(std::nullopt);
       if (k >= GLFW_KEY_1 && k <= GLFW_KEY_7) view_.mode = static_cast<ColourMode>(k - GLFW_KEY_1);
       if (k == GLFW_KEY_P) panels_->SetShowPanels(!panels_->show_panels());
@@ -295,7 +281,7 @@ class Gui {
     bool moved = false;
     if (in.wheel != 0 && in.mouse_x >= 0) {
       const double f = std::pow(1.25, in.wheel);
-      const Vec2 c = ToWorld(cam, in.mouse_x, in.mouse_y);
+      const Vec2 c = cam.ToWorld({in.mouse_x, in.mouse_y});
       r = {c.x() + (r.x0 - c.x()) / f, c.y() + (r.y0 - c.y()) / f, c.x() + (r.x1 - c.x()) / f,
            c.y() + (r.y1 - c.y()) / f};
       moved = true;
@@ -313,10 +299,10 @@ class Gui {
 
   // The engine runs free while playing, to the Run panel's "Until" or time.end, and is paused
   // otherwise; a command goes only when what is wanted changes.
-  void DriveEngine(const EngineStatus& status) {
+  void DriveEngine(const EngineStatus& status, double t_end) {
     std::optional<double> want;
     if (panels_->playing() && status.error.empty())
-      want = panels_->stop_at() ? *panels_->stop_at() : t_end_;
+      want = panels_->stop_at() ? *panels_->stop_at() : t_end;
     if (want == sent_) return;
     if (want)
       engine_.Send({EngineCommand::kRunUntil, *want});
@@ -331,8 +317,6 @@ class Gui {
   std::unique_ptr<Panels> panels_;
   std::unique_ptr<FrameRenderer> renderer_;
   Snapshot snapshot_;
-  double t_end_ = 0;
-  int main_particles_ = -1;
   std::optional<double> sent_;
   std::array<double, 2> last_mouse_{-1, -1};
   bool last_left_ = false;

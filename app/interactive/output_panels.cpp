@@ -5,7 +5,7 @@
 #include <cstdlib>
 
 #include "app/interactive/panels.h"
-#include "render/overlays.h"
+#include "render/frame_renderer.h"
 
 namespace droplab {
 namespace {
@@ -82,9 +82,8 @@ void Panels::ViewPanel(const EngineStatus& status) {
 // line fills it rather than the inside of the wall.
 std::optional<WorldRect> Panels::ContactLineZoom(const EngineStatus& status) const {
   const Params& p = params_;
-  const double top = view_.overlays[kOverlayCaption] ? kCaptionMargin : 0;
-  const double right = IsScalar(view_.mode) ? kBarMargin + view_.bar_inset : 0;
-  const double aspect = std::max(1.0, view_.height - top) / std::max(1.0, view_.width - right);
+  const PixelRect area = DrawingArea(view_);
+  const double aspect = std::max(1.0, area.y1 - area.y0) / std::max(1.0, area.x1 - area.x0);
   double along_half = 8 * 2 * p.h();
   if (p.diagnostics == DiagnosticsKind::kDrop) {
     const Side w = p.diagnostics_wall;

@@ -149,6 +149,8 @@ void Panels::Draw(const EngineStatus& status, const Diagnostics& reference) {
   PlotsPanel(reference);
   RecordPanel();
   LogPanel();
+  // The colour bar keeps clear of the right-hand panels while they are in the frame.
+  view_.bar_inset = show_panels_ ? static_cast<int>(right_width_) : 0;
 }
 
 void Panels::Load(const std::string& path, const std::vector<std::string>& overrides) {

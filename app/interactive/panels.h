@@ -53,9 +53,7 @@ class Panels {
   void SetShowPanels(bool on) { show_panels_ = on; }
   void SetCustomZoom(std::optional<WorldRect> r);
   std::optional<double> stop_at() const { return stop_at_; }  // the Run panel's "Until", s
-  // The width of the right-hand column of panels in the last frame drawn (0 with none shown),
-  // which the colour bar keeps clear of.
-  float right_column_width() const { return right_width_; }
+
   double frame_interval() const { return frame_interval_; }  // s of simulated time a frame
   // Where the next frame's stepping ends when playing: a frame interval on, or the Run panel's
   // "Until" time if that comes first.
@@ -107,7 +105,7 @@ class Panels {
   std::string last_error_;
   int zoom_ = 0;  // 0 whole domain, 1 contact line, 2 custom (custom_zoom_)
   std::optional<WorldRect> custom_zoom_;
-  float right_width_ = 0;
+  float right_width_ = 0;  // of the right-hand column this frame; the colour bar keeps clear
   RecordSettings record_;
   char record_path_[256] = "recording";
   std::optional<bool> record_request_;

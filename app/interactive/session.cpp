@@ -469,7 +469,6 @@ class Session {
     WaitForEngine();  // what the panels sent (a slider, a reset) shows in this frame
     snapshot_ = engine_->LatestSnapshot();
     SetCaption(view_, engine_->CurrentParams());
-    view_.bar_inset = panels_->show_panels() ? static_cast<int>(panels_->right_column_width()) : 0;
     frame_ = renderer_->Render(snapshot_, view_,
                                panels_->show_panels() ? ImGui::GetDrawData() : nullptr);
     if (present_ && !present_(frame_)) throw SessionClosed{line_};

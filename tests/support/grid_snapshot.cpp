@@ -10,6 +10,7 @@ Snapshot GridSnapshot(int nx, int ny, double spacing,
   s.domain_min = Vec2(0, 0);
   s.domain_max = Vec2(nx * spacing, ny * spacing);
   s.phase_names = {"water", "oil"};
+  s.main_phase = 1;  // cbar is 1 in phase 1 (below)
   s.rest_density = {1000, 819};
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
