@@ -18,13 +18,7 @@ namespace droplab {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::Slurp;
 
 fs::path Fresh(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("droplab_run_" + name);

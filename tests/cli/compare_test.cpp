@@ -12,6 +12,7 @@
 #include "render/frame_renderer.h"
 #include "support/capture.h"
 #include "support/grid_snapshot.h"
+#include "support/test_paths.h"
 #include "video/image_compare.h"
 #include "video/png_writer.h"
 
@@ -19,6 +20,7 @@ namespace droplab {
 namespace {
 
 namespace fs = std::filesystem;
+using test::Slurp;
 
 // Particles of diameter dx = 1 every 2 units, oil in a disc, water around: moving one by a
 // diameter puts it where there was background.
@@ -49,11 +51,6 @@ std::string Write(const fs::path& dir, const std::string& name, const Image& im)
   const std::string p = (dir / name).string();
   EXPECT_TRUE(WritePng(p, im.width, im.height, im.rgba));
   return p;
-}
-
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
 }
 
 struct Outcome {

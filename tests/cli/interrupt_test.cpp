@@ -22,11 +22,7 @@ namespace droplab {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
+using test::Slurp;
 
 fs::path Fresh(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("droplab_sigint_" + name);

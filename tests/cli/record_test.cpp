@@ -14,17 +14,13 @@ namespace droplab {
 namespace {
 
 namespace fs = std::filesystem;
+using test::Slurp;
 
 int Record(std::vector<std::string> args) {
   args.insert(args.begin(), {"droplab", "record", test::CasePath("wetting")});
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   return Main(static_cast<int>(argv.size()), argv.data());
-}
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
 }
 
 struct Bad {

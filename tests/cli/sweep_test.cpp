@@ -24,11 +24,7 @@ namespace droplab {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
+using test::Slurp;
 
 struct Ran {
   int code = -1;

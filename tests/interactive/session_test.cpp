@@ -19,6 +19,7 @@ namespace droplab {
 namespace {
 
 namespace fs = std::filesystem;
+using test::Slurp;
 
 struct Result {
   int code;
@@ -47,11 +48,6 @@ std::vector<unsigned char> Pixels(const fs::path& png) {
   std::vector<unsigned char> px(data, data + (data ? w * h * 4 : 0));
   stbi_image_free(data);
   return px;
-}
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
 }
 
 TEST(Session, SliderReachesTheEngineAndTheDropPullsBack) {

@@ -2,6 +2,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 namespace droplab::test {
 
@@ -16,6 +18,11 @@ std::string TempOut(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / ("droplab_test_" + name);
   std::filesystem::remove_all(dir);
   return dir.string();
+}
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
 }
 
 }  // namespace droplab::test
