@@ -75,6 +75,11 @@ struct ShearEvent {
 // How wall particles get their colour (wall_adhesion.h).
 enum class WallColourRule { kAlongNormal, kAlongContactAngle };
 
+// Which discretisation of the surface force (surface_tension.h): CSF, sigma kappa grad(cbar), or
+// the divergence of the surface stress sigma (|grad cbar| I / 2 - grad cbar grad cbar / |grad
+// cbar|).
+enum class SurfaceForceKind { kCsf, kStress };
+
 enum class DiagnosticsKind { kNone, kMeniscus, kDrop, kFreeDrop };
 
 struct Params {
@@ -86,6 +91,7 @@ struct Params {
   int main_phase = 0;  // colour 1; every other phase has colour 0
   double sigma = 0;    // interfacial tension, N/m
   WallColourRule wall_colour = WallColourRule::kAlongContactAngle;
+  SurfaceForceKind surface_force = SurfaceForceKind::kCsf;
   // Contact-line fluid particles closer than this to the wall surface get the turned normal
   // (wall_adhesion.h); in units of dx. 1 turns the first fluid layer only; METHOD.md turns all
   // within 2h (3 at h = 1.5 dx).

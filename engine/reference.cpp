@@ -1,7 +1,10 @@
 #include "reference.h"
 
 #include <cmath>
+#include <complex>
 #include <numbers>
+
+#include "drop_mode.h"
 
 namespace droplab {
 
@@ -55,11 +58,14 @@ Diagnostics ReferenceAnswers(const Params& p, int n_main) {
     if (StartsAsEllipse(p)) {
       const Phase& in = p.phases[p.main_phase];
       const Phase& out = p.phases[p.main_phase == 0 ? 1 : 0];
-      const double rho = in.rest_density + out.rest_density;
-      const double gamma = 4 * (in.viscosity + 3 * out.viscosity) / (rho * R * R);
-      const double omega2 = 6 * p.sigma / (rho * R * R * R);
+      const DropFluids fluids{
+          R, in.rest_density, in.viscosity, out.rest_density, out.viscosity, p.sigma, 2};
+      const std::complex<double> mode = NormalMode(fluids);
+      const Vec2 box = p.domain_max - p.domain_min;
+      const bool square_periodic = p.periodic[0] && p.periodic[1] && box.x() == box.y();
+      const double confinement = square_periodic ? PeriodicBoxPeriodFactor(fluids, box.x()) : 1.0;
       d.names.insert(d.names.end(), {"period", "decay_rate"});
-      d.values.insert(d.values.end(), {2 * kPi / std::sqrt(omega2 - gamma * gamma), gamma});
+      d.values.insert(d.values.end(), {confinement * 2 * kPi / mode.imag(), -mode.real()});
     }
   }
   return d;

@@ -9,12 +9,9 @@
 // the wall's static angle); with a hysteresis window on that wall, contact_drift 0. Free drop of
 // area A = N_main dx^2 = pi R^2: pressure_jump = sigma / R (2D Laplace), deformation 0 and every
 // speed 0 at rest (what moves is spurious). A drop that starts as an ellipse oscillates in the n =
-// 2 mode; for two fluids of densities rho_1 (drop) and rho_2, viscosities mu_1, mu_2, with
-// potential flow inside and out (README, "Convergence", derives it):
-//   omega_0^2 = 6 sigma / ((rho_1 + rho_2) R^3)                      (inviscid, Lamb)
-//   decay_rate gamma = 4 (mu_1 + 3 mu_2) / ((rho_1 + rho_2) R^2)     (the potential flow's
-//                    viscous dissipation; the vorticity of the interface layer adds to it)
-//   period = 2 pi / sqrt(omega_0^2 - gamma^2)                        (a damped oscillator)
+// 2 mode: period and decay_rate are those of the least damped normal mode of the viscous linear
+// theory (drop_mode.h), the period times the share of a square periodic box (README,
+// "Convergence", derives both).
 #include "diagnostics.h"
 
 namespace droplab {

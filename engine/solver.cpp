@@ -147,7 +147,10 @@ void Solver::Evaluate(double dt) {
   timer.Lap(kStageAdhesion);
   Curvature(pairs_, params_.curvature_from_walls, s);
   timer.Lap(kStageCurvature);
-  SurfaceForce(params_, s);
+  if (params_.surface_force == SurfaceForceKind::kStress)
+    SurfaceStressForce(params_, pairs_, s, stress_scratch_);
+  else
+    SurfaceForce(params_, s);
   const double damping = s.time < params_.damping_until ? params_.damping_rate : 0.0;
   Momentum(params_, kernel_, pairs_, damping, stress_offset_, s, momentum_scratch_);
   for (size_t e = 0; e < params_.events.size(); ++e)

@@ -103,6 +103,7 @@ class Solver {
   std::vector<Held> held_;                  // the particles pinned contact lines hold
   std::vector<MomentumSide> momentum_scratch_;
   std::vector<double> contact_r2_scratch_;
+  std::vector<Mat2> stress_scratch_;
   std::vector<bool> event_done_;
   Profile profile_;
   StepLimits limits_{};

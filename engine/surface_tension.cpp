@@ -19,8 +19,9 @@ void SmoothColour(const CubicSpline2D& kernel, const PairList& pairs, State& s) 
 }
 
 void ColourNormals(const Params& p, const PairList& pairs, State& s) {
-  // Wall particles' normals are read only by a curvature that sums them.
-  const int n = p.curvature_from_walls ? s.size() : s.n_fluid;
+  // Wall particles' normals are read by a curvature that sums them and by the stress force.
+  const bool walls = p.curvature_from_walls || p.surface_force == SurfaceForceKind::kStress;
+  const int n = walls ? s.size() : s.n_fluid;
   const double threshold = 0.01 / p.h();
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
@@ -63,12 +64,34 @@ void Curvature(const PairList& pairs, bool from_walls, State& s) {
   }
 }
 
+void SurfaceStressForce(const Params& p, const PairList& pairs, State& s,
+                        std::vector<Mat2>& stress) {
+  const int n = s.size();
+  stress.resize(n);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    const Vec2 g = s.normal[i];
+    const double m = g.norm();
+    stress[i] = m > 0 ? Mat2(p.sigma * (0.5 * m * Mat2::Identity() - g * g.transpose() / m))
+                      : Mat2(Mat2::Zero());
+  }
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < s.n_fluid; ++i) {
+    Vec2 f = Vec2::Zero();
+    for (int k = pairs.begin(i); k < pairs.end(i); ++k) {
+      const int j = pairs.j[k];
+      const Vec2 g = pairs.f[k] * pairs.xij(s, i, k);
+      f += s.volume[j] * ((stress[i] + stress[j]) * g);
+    }
+    s.accel_surface[i] = f / s.rho[i];
+  }
+}
+
 void SurfaceForce(const Params& p, State& s) {
   const double scale = p.sigma / p.MeanRestDensity();
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < s.n_fluid; ++i)
-    s.accel_surface[i] =
-        s.reliable[i] ? Vec2(scale * s.curvature[i] * s.normal[i]) : Vec2::Zero();
+    s.accel_surface[i] = s.reliable[i] ? Vec2(scale * s.curvature[i] * s.normal[i]) : Vec2::Zero();
 }
 
 }  // namespace droplab

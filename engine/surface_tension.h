@@ -10,6 +10,19 @@
 // Sign check: a disc of the main phase has nhat pointing inwards and kappa = +1/R.
 // Limits: the curvature is that of the level through each particle, so it varies by about the
 // band width over R across the interface band; it is accurate where R >> 2h.
+//
+// The surface stress (Params::surface_force = kStress; Hu & Adams, J. Comput. Phys. 213, 2006):
+//   Pi_i  = sigma (|n_i| I / 2 - n_i n_i^T / |n_i|)      traceless, n_i the CSPM grad cbar above
+//   a_s,i = sum_j V_j (Pi_i + Pi_j) grad_i W_ij / rho_i   every particle, no reliability filter
+// In the continuum div(sigma |grad C| (I - nhat nhat)) = sigma kappa grad C exactly (kappa =
+// -div nhat), and the traceless Pi differs from that by sigma grad|grad C| / 2, a gradient the
+// pressure takes up. The pairs are antisymmetric, so momentum is kept to round-off; no curvature
+// is taken. Wall particles enter the sum with the gradient of the colour the wall colour rule
+// gives them (the interface continued into the wall at the contact angle) and with the turned
+// normals of the contact-line particles (wall_adhesion.h). The artificial stress of momentum.h
+// is the only control of particle pairing (README, "Convergence", has where that falls short).
+#include <vector>
+
 #include "kernel.h"
 #include "neighbours.h"
 #include "params.h"
@@ -32,5 +45,9 @@ void ColourNormals(const Params& params, const PairList& pairs, State& state);
 // contact angle still enters through the turned first layer and the wall colour.
 void Curvature(const PairList& pairs, bool from_walls, State& state);
 void SurfaceForce(const Params& params, State& state);
+// The divergence of the surface stress above into accel_surface; `stress` is scratch. Needs the
+// normals of the wall particles too (ColourNormals computes them for this force).
+void SurfaceStressForce(const Params& params, const PairList& pairs, State& state,
+                        std::vector<Mat2>& stress);
 
 }  // namespace droplab

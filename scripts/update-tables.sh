@@ -51,10 +51,15 @@ if want keys; then build/app/droplab keys | replace cases/README.md keys; fi
 
 machine="$(lscpu | sed -n 's/^Model name: *//p' | head -n1), $(nproc) cores"
 if want accuracy; then
+mkdir -p out/validate
+# A run that blows up is a row of the table that says so (validate then exits 1): the table is
+# still written, and the other tables made from it.
+build/app/droplab validate --out out/validate > out/validate/tables.md ||
+  echo "update-tables.sh: some validation runs failed; their rows say how" >&2
 {
   echo "Measured on $machine, $(date -u +%Y-%m-%d), by \`scripts/update-tables.sh\`."
   echo
-  build/app/droplab validate --out out/validate | tee out/validate/tables.md
+  cat out/validate/tables.md
 } | replace README.md accuracy
 fi
 
@@ -91,10 +96,15 @@ if want convergence; then
       }
     }' out/validate/tables.md - <<'GROUPS'
 Laplace jump, 12-spacing drop (Pa);laplace_12 laplace_12_half_dx laplace_12_quarter_dx;5 2.5 1.25;pressure_jump
+Laplace jump, stress force (Pa);laplace_12_stress laplace_12_half_dx_stress;5 2.5;pressure_jump
 n = 2 period (ms);oscillation_12 oscillation_12_half_dx;5 2.5;period
-n = 2 decay rate, against the potential-flow estimate (1/s);oscillation_12 oscillation_12_half_dx;5 2.5;decay_rate
+n = 2 period, stress force (ms);oscillation_12_stress oscillation_12_half_dx_stress;5 2.5;period
+n = 2 decay rate (1/s);oscillation_12 oscillation_12_half_dx;5 2.5;decay_rate
+n = 2 decay rate, stress force (1/s);oscillation_12_stress oscillation_12_half_dx_stress;5 2.5;decay_rate
 spurious currents, largest speed (m/s);currents_12 currents_12_half_dx currents_12_quarter_dx;5 2.5 1.25;max_speed
+spurious currents, largest speed, stress force (m/s);currents_12_stress currents_12_half_dx_stress;5 2.5;max_speed
 spurious currents, mean speed (m/s);currents_12 currents_12_half_dx currents_12_quarter_dx;5 2.5 1.25;mean_speed
+spurious currents, mean speed, stress force (m/s);currents_12_stress currents_12_half_dx_stress;5 2.5;mean_speed
 120 degree drop, contact length (mm);wetting_120 wetting_120_fine;5 2.5;contact_length
 120 degree drop, angle (deg);wetting_120 wetting_120_fine;5 2.5;angle_left
 30 degree tank, wall rise (mm);tank_30 tank_30_fine;62.5 31.25;rise_left

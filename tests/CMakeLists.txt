@@ -29,7 +29,7 @@ droplab_test(engine_unit_tests engine/kernel_test.cpp engine/cspm_test.cpp engin
   engine/adhesion_test.cpp engine/neighbours_test.cpp engine/diagnostics_test.cpp
   engine/wall_colour_test.cpp engine/output_times_test.cpp engine/reference_test.cpp
   engine/time_step_test.cpp engine/artificial_stress_test.cpp
-  engine/oscillation_test.cpp engine/surface_force_test.cpp
+  engine/oscillation_test.cpp engine/surface_force_test.cpp engine/drop_mode_test.cpp
   LIBS droplab_case droplab_engine)
 droplab_test(engine_interface_tests engine/curvature_test.cpp engine/still_fluid_test.cpp
   LIBS droplab_case droplab_engine)

@@ -219,6 +219,11 @@ std::vector<Key> MakeKeys() {
       "how wall particles get their colour: \"contact_angle\" continues the interface into the "
       "wall at the contact angle, \"normal\" copies the first fluid layer in front (the paper)",
       [](Case& c, int) -> WallColourRule& { return c.params.wall_colour; }));
+  add(ChoiceKey<SurfaceForceKind>(
+      "surface.force", N::kOptional, {"csf", "stress"},
+      "the surface force: \"csf\" sigma kappa grad(cbar) with the CSPM curvature (the paper), "
+      "\"stress\" the divergence of the surface stress, pairwise (README, Convergence)",
+      [](Case& c, int) -> SurfaceForceKind& { return c.params.surface_force; }));
   add(PhaseKey("surface.main_phase",
                "the phase with colour 1; contact angles are measured through it",
                [](Case& c, int) -> int& { return c.params.main_phase; }));

@@ -82,9 +82,9 @@ const std::vector<ValidationRun>& ValidationRuns() {
       r.push_back({"laplace_" + std::to_string(d.spacings),
                    "free_drop",
                    {"domain.x_max=" + box, "domain.y_max=" + box, "fill.0.x_max=" + box,
-                    "fill.0.y_max=" + box, "fill.1.centre_x=" + centre,
-                    "fill.1.centre_y=" + centre, std::string("fill.1.radius=") + d.radius,
-                    "damping.rate=1e5", "time.end=0.1e-3", "diagnostics.equilibrium_fraction=0.25"},
+                    "fill.0.y_max=" + box, "fill.1.centre_x=" + centre, "fill.1.centre_y=" + centre,
+                    std::string("fill.1.radius=") + d.radius, "damping.rate=1e5", "time.end=0.1e-3",
+                    "diagnostics.equilibrium_fraction=0.25"},
                    {"pressure_jump"},
                    "free drop " + std::to_string(d.spacings) +
                        " spacings in radius, box 5 radii, drag 1e5/s, 0.1 ms, last quarter "
@@ -122,6 +122,13 @@ const std::vector<ValidationRun>& ValidationRuns() {
                                  "speeds averaged over 0.2-0.3 ms"};
     // (The oscillation at a quarter of dx, 147,000 particles for 16,000 steps, would take 17
     // minutes on two cores: not among them yet.)
+    // The same drop at half the amplitude (e = 0.05): a linear mode's period does not depend on it.
+    ValidationRun small = oscillation;
+    small.name = "oscillation_12_e0.05";
+    small.overrides.insert(small.overrides.end(),
+                           {"fill.1.radius_x=0.063e-3", "fill.1.radius_y=0.05714286e-3"});
+    small.why = "oscillation_12 at half the amplitude, e = 0.05";
+    r.push_back(small);
     for (const ValidationRun& base : {oscillation, currents}) {
       r.push_back(base);
       for (const auto& [dx, suffix] :
@@ -218,6 +225,19 @@ const std::vector<ValidationRun>& ValidationRuns() {
                               "surface.curvature_from_walls=true"});
       paper.why += "; the paper's wall colour, turned depth and curvature";
       r.push_back(paper);
+    }
+    // The surface stress force (surface.force = "stress") beside the CSF rows it replaces:
+    // the free drops at two resolutions, the drops and the tanks at the paper's (README,
+    // "Convergence").
+    for (const char* name :
+         {"laplace_12", "laplace_12_half_dx", "oscillation_12", "oscillation_12_half_dx",
+          "oscillation_12_e0.05", "currents_12", "currents_12_half_dx", "wetting_30", "wetting_60",
+          "wetting_90", "wetting_120", "wetting_150", "tank_30", "tank_60", "tank_120"}) {
+      ValidationRun stress = FindIn(r, name);
+      stress.name += "_stress";
+      stress.overrides.push_back("surface.force=stress");
+      stress.why += "; the surface stress force";
+      r.push_back(stress);
     }
     return r;
   }();
