@@ -32,9 +32,9 @@ Scaled Scale(const DropFluids& f) {
 }
 
 // The interface conditions on (A, B, C, D), the amplitudes of r^n, I_n(k_1 r) / I_n(k_1),
-// r^-n, K_n(k_2 r) / K_n(k_2), at r = 1, for the growth rate s; `kinematic` multiplies H in the
-// normal-stress row by n f_1(1) / s (the mode's own H). The right-hand side of a start from
-// H_0 = 1 at rest is S (n^2 - 1) / s in that row.
+// r^-n, K_n(k_2 r) / K_n(k_2), at r = 1, for the growth rate s, with the kinematic condition
+// H = n f_1(1) / s put into the normal-stress row. A start from H_0 = 1 at rest adds H_0 / s to
+// H, which the right-hand side S (n^2 - 1) / s of that row carries (ShapeTransform).
 Mat4c Conditions(const Scaled& p, Complex s) {
   const int n = p.n;
   const double n2 = n * n;

@@ -12,8 +12,8 @@
 // - a start at rest from H(0) = H_0: the Laplace transform H^(s), inverted on Talbot's contour
 //   (the fixed Talbot method of Abate & Valko 2004, 24 nodes, about 1e-9 relative).
 // Unlike the potential flow, both carry the vorticity layer at the interface, sqrt(2 nu / omega)
-// thick (16 um for the paper's drop, a quarter of R), which lengthens the period by several
-// per cent; the potential-flow estimate leaves it out.
+// thick (16 um for the paper's drop, a quarter of R), which lengthens that drop's period by 9 %;
+// the potential-flow estimate leaves it out.
 #include <complex>
 
 namespace droplab {
@@ -37,9 +37,9 @@ std::complex<double> NormalMode(const DropFluids& f);
 double ShapeFromRest(const DropFluids& f, double t);
 
 // The share of a periodic square box of side L in the period, inviscid: the periodic images of
-// the outer flow's multipole B r^-n cos(n theta) add B b (r / R)^n R^-2n cos(n theta) about the
-// drop, b = C(2n - 1, n) G_2n (R / L)^2n with the square lattice's sum G_2n = sum' (p + i q)^-2n
-// over (p, q) != 0 (G_4 = 3.1512); so the outer potential is B (r^-n + b r^n R^-2n), and at r = R
+// the outer flow's multipole B r^-n cos(n theta) add B b R^-2n r^n cos(n theta) about the drop,
+// b = C(2n - 1, n) G_2n (R / L)^2n with the square lattice's sum G_2n = sum' (p + i q)^-2n over
+// (p, q) != 0 (G_4 = 3.1512); so the outer potential is B (r^-n + b R^-2n r^n), and at r = R
 // its inertia (phi / phi_r) grows by (1 + b) / (1 - b), as for a circular wall of radius
 // R b^(-1/2n). Returns T_box / T_free = sqrt((rho_1 + rho_2 (1 + b) / (1 - b)) / (rho_1 + rho_2)).
 double PeriodicBoxPeriodFactor(const DropFluids& f, double box_side);
