@@ -22,9 +22,10 @@ struct Snapshot {
   std::vector<double> rest_density;  // by phase
   std::vector<Vec2> pos, vel, normal, accel_surface;
   std::vector<double> pressure, rho, cbar, curvature;
-  std::vector<int> phase;           // -1 for wall particles
-  std::vector<std::uint8_t> wall;   // 1 for wall particles
-  std::vector<std::uint8_t> reliable;  // wall particles: 0 unless Params::curvature_from_walls
+  std::vector<int> phase;          // -1 for wall particles
+  std::vector<std::uint8_t> wall;  // 1 for wall particles
+  std::vector<std::uint8_t>
+      reliable;  // walls: 0 unless their normals are computed (curvature_from_walls, stress force)
 
   int size() const { return static_cast<int>(pos.size()); }
 };
