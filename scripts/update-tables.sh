@@ -105,11 +105,36 @@ spurious currents, largest speed (m/s);currents_12 currents_12_half_dx currents_
 spurious currents, largest speed, stress force (m/s);currents_12_stress currents_12_half_dx_stress;5 2.5;max_speed
 spurious currents, mean speed (m/s);currents_12 currents_12_half_dx currents_12_quarter_dx;5 2.5 1.25;mean_speed
 spurious currents, mean speed, stress force (m/s);currents_12_stress currents_12_half_dx_stress;5 2.5;mean_speed
+30 degree drop, contact length (mm);wetting_30 wetting_30_fine;5 2.5;contact_length
+30 degree drop, angle (deg);wetting_30 wetting_30_fine;5 2.5;angle_left
+60 degree drop, contact length (mm);wetting_60 wetting_60_fine;5 2.5;contact_length
+60 degree drop, angle (deg);wetting_60 wetting_60_fine;5 2.5;angle_left
+90 degree drop, contact length (mm);wetting_90 wetting_90_fine;5 2.5;contact_length
+90 degree drop, angle (deg);wetting_90 wetting_90_fine;5 2.5;angle_left
 120 degree drop, contact length (mm);wetting_120 wetting_120_fine;5 2.5;contact_length
 120 degree drop, angle (deg);wetting_120 wetting_120_fine;5 2.5;angle_left
+150 degree drop, contact length (mm);wetting_150 wetting_150_fine;5 2.5;contact_length
+150 degree drop, angle (deg);wetting_150 wetting_150_fine;5 2.5;angle_left
+60 degree drop on the ceiling, contact length (mm);wetting_60_ceiling wetting_60_ceiling_fine;5 2.5;contact_length
+60 degree drop on the left wall, contact length (mm);wetting_60_left_wall wetting_60_left_wall_fine;5 2.5;contact_length
 30 degree tank, wall rise (mm);tank_30 tank_30_fine;62.5 31.25;rise_left
 60 degree tank, wall rise (mm);tank_60 tank_60_fine;62.5 31.25;rise_left
 120 degree tank, wall rise (mm);tank_120 tank_120_fine;62.5 31.25;rise_left
+30 degree drop, contact length, stress force (mm);wetting_30_stress wetting_30_fine_stress;5 2.5;contact_length
+30 degree drop, angle, stress force (deg);wetting_30_stress wetting_30_fine_stress;5 2.5;angle_left
+60 degree drop, contact length, stress force (mm);wetting_60_stress wetting_60_fine_stress;5 2.5;contact_length
+60 degree drop, angle, stress force (deg);wetting_60_stress wetting_60_fine_stress;5 2.5;angle_left
+90 degree drop, contact length, stress force (mm);wetting_90_stress wetting_90_fine_stress;5 2.5;contact_length
+90 degree drop, angle, stress force (deg);wetting_90_stress wetting_90_fine_stress;5 2.5;angle_left
+120 degree drop, contact length, stress force (mm);wetting_120_stress wetting_120_fine_stress;5 2.5;contact_length
+120 degree drop, angle, stress force (deg);wetting_120_stress wetting_120_fine_stress;5 2.5;angle_left
+150 degree drop, contact length, stress force (mm);wetting_150_stress wetting_150_fine_stress;5 2.5;contact_length
+150 degree drop, angle, stress force (deg);wetting_150_stress wetting_150_fine_stress;5 2.5;angle_left
+60 degree drop on the ceiling, contact length, stress force (mm);wetting_60_ceiling_stress wetting_60_ceiling_fine_stress;5 2.5;contact_length
+60 degree drop on the left wall, contact length, stress force (mm);wetting_60_left_wall_stress wetting_60_left_wall_fine_stress;5 2.5;contact_length
+30 degree tank, wall rise, stress force (mm);tank_30_stress tank_30_fine_stress;62.5 31.25;rise_left
+60 degree tank, wall rise, stress force (mm);tank_60_stress tank_60_fine_stress;62.5 31.25;rise_left
+120 degree tank, wall rise, stress force (mm);tank_120_stress tank_120_fine_stress;62.5 31.25;rise_left
 GROUPS
 } | replace README.md convergence
 # The undamped drops' contact length against interFoam's (../shared/reference/vof, README there).

@@ -53,9 +53,11 @@ const std::vector<ValidationRun>& ValidationRuns() {
                    "all walls at " + s + " deg, drag 1e4/s against the 0.23 ms ringing, " + end +
                        " ms, last quarter averaged"});
     }
-    // The smallest drop for its contact length (12 spacings in radius), at twice the paper's
-    // resolution: about a minute and a half. Not run by the tests.
-    r.push_back(at_twice_resolution(FindIn(r, "wetting_120"), "2.5e-6"));
+    // The drops at twice the paper's resolution (the smallest, 120 and 150 degrees, then has 24
+    // spacings in its contact length): a minute each, the 30 degree drop's 2 ms four. Not run by
+    // the tests.
+    for (int a : {30, 60, 90, 120, 150})
+      r.push_back(at_twice_resolution(FindIn(r, "wetting_" + std::to_string(a)), "2.5e-6"));
     // The paper's drops undamped to 2 ms, the last 0.5 ms averaged: what the movies show, and
     // what ../shared/reference/vof's interFoam runs compare with (about 40 s each).
     for (int a : {60, 120}) {
@@ -214,6 +216,8 @@ const std::vector<ValidationRun>& ValidationRuns() {
                   "fill.1.centre_x=0.06e-3", "fill.1.centre_y=0.255e-3", "diagnostics.wall=left"},
                  {"contact_length", "height", "angle_left", "angle_right"},
                  "wetting_60 on the left wall, the box turned on its side"});
+    for (const char* name : {"wetting_60_ceiling", "wetting_60_left_wall"})
+      r.push_back(at_twice_resolution(FindIn(r, name), "2.5e-6"));
     // The paper's own wall rules (METHOD.md section 3 as written: the wall copies the colour in
     // front of it, every contact-line particle within 2h is turned, the wall particles' normals
     // take part in the curvature), to show what the defaults change. Not run by the tests.
@@ -226,17 +230,47 @@ const std::vector<ValidationRun>& ValidationRuns() {
       paper.why += "; the paper's wall colour, turned depth and curvature";
       r.push_back(paper);
     }
-    // The surface stress force (surface.force = "stress") beside the CSF rows it replaces:
-    // the free drops at two resolutions, the drops and the tanks at the paper's (README,
-    // "Convergence").
-    for (const char* name :
-         {"laplace_12", "laplace_12_half_dx", "oscillation_12", "oscillation_12_half_dx",
-          "oscillation_12_e0.05", "currents_12", "currents_12_half_dx", "wetting_30", "wetting_60",
-          "wetting_90", "wetting_120", "wetting_150", "tank_30", "tank_60", "tank_120"}) {
+    // The surface stress force (surface.force = "stress") beside the CSF rows: the free drops,
+    // the drops and tanks and the any-wall drops at two resolutions, hysteresis and the incline
+    // at the paper's, each restarted from its own force's start (README, "Convergence").
+    for (const char* name : {"laplace_12",
+                             "laplace_12_half_dx",
+                             "oscillation_12",
+                             "oscillation_12_half_dx",
+                             "oscillation_12_e0.05",
+                             "currents_12",
+                             "currents_12_half_dx",
+                             "wetting_30",
+                             "wetting_60",
+                             "wetting_90",
+                             "wetting_120",
+                             "wetting_150",
+                             "wetting_30_fine",
+                             "wetting_60_fine",
+                             "wetting_90_fine",
+                             "wetting_120_fine",
+                             "wetting_150_fine",
+                             "tank_30",
+                             "tank_60",
+                             "tank_120",
+                             "tank_30_fine",
+                             "tank_60_fine",
+                             "tank_120_fine",
+                             "hysteresis_advancing",
+                             "hysteresis_receding",
+                             "hysteresis_pinned",
+                             "hysteresis_static_50",
+                             "incline_0.8",
+                             "incline_1.25",
+                             "wetting_60_ceiling",
+                             "wetting_60_left_wall",
+                             "wetting_60_ceiling_fine",
+                             "wetting_60_left_wall_fine"}) {
       ValidationRun stress = FindIn(r, name);
       stress.name += "_stress";
       stress.overrides.push_back("surface.force=stress");
       stress.why += "; the surface stress force";
+      if (!stress.restart_from.empty()) stress.restart_from += "_stress";
       r.push_back(stress);
     }
     return r;
