@@ -82,6 +82,9 @@ void Momentum(const Params& p, const CubicSpline2D& kernel, const PairList& pair
                     (side.rho * side.rho);
     }
   }
+  std::vector<Vec2> body(p.phases.size());
+  for (size_t k = 0; k < body.size(); ++k)
+    body[k] = p.BodyAcceleration(static_cast<int>(k), s.time);
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < s.n_fluid; ++i) {
     const MomentumSide* side = sides.data() + static_cast<size_t>(s.phase[i]) * n;
@@ -101,7 +104,7 @@ void Momentum(const Params& p, const CubicSpline2D& kernel, const PairList& pair
       a += (sj.mass * (mu_i + sj.viscosity) * inv_rr * x.dot(g) / (x.squaredNorm() + eta2)) *
            (v_i - s.vel[j]);
     }
-    s.accel[i] = a + s.accel_surface[i] + p.gravity - damping * v_i;
+    s.accel[i] = a + s.accel_surface[i] + body[s.phase[i]] - damping * v_i;
   }
 }
 

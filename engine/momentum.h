@@ -9,7 +9,16 @@
 //   d rho_i / dt = m_i sum_j v_ij . grad_i W_ij                   (Ott & Schnetter 2003)
 //   dv_i / dt = - sum_j m_j ((P_i + P_j) / (rho_i rho_j) + f_ij^4 R_ij) grad_i W_ij
 //               + sum_j m_j (mu_i + mu_j) / (rho_i rho_j) (x_ij . grad_i W_ij) / (r^2 + eta^2) v_ij
-//               + a_s,i + g - damping v_i
+//               + a_s,i + g_i - damping v_i
+// The body force g_i = g (1 - rho_ref / rho_0,i) (Params::BodyAcceleration). In the full form
+// rho_ref = 0: every particle feels g, and the pressure carries the whole hydrostatic field,
+// rho g H across the box (10 kPa in the wetting box at a Bond number of 0.5), so that a case
+// without a large background pressure goes into tension at one end, where the particles clump
+// and leave the walls. In the buoyancy form rho_ref is the surrounding phase's density and the
+// pressure is p - rho_ref g . x, which changes nothing in the continuum where fluid fills the box
+// (the gradient of rho_ref g . x is rho_ref g, taken out of both sides): the surrounding phase
+// feels no body force, the drop its buoyancy, and the pressure keeps only what differs from the
+// surrounding phase's hydrostatics (a Bond number times sigma / R across the drop).
 // The viscous term is Morris, Fox & Zhu 1997 with eta^2 = 0.01 h^2; the artificial stress is
 // Monaghan 2000 with f_ij = W_ij / W(dx), R_i = eps |P_i - P_b| / rho_i^2 for either sign of
 // pressure (eps = Params::artificial_stress, 0.2). The background pressure is left out of it: it

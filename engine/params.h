@@ -2,6 +2,7 @@
 // What is fixed for a run (the case), as opposed to State, which evolves. Filled and validated by
 // the case loader (app/); the engine only asserts what the loader guarantees. SI units throughout.
 #include <array>
+#include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
@@ -80,6 +81,12 @@ enum class WallColourRule { kAlongNormal, kAlongContactAngle };
 // cbar|).
 enum class SurfaceForceKind { kCsf, kStress };
 
+// How a body force enters (momentum.h): kFull puts g on every particle and its hydrostatic
+// pressure in the equation of state, as the paper does; kBuoyancy takes the surrounding phase's
+// hydrostatic pressure rho_ref g . x out of the pressure analytically, exact where fluid fills
+// the box; kAuto is kBuoyancy in a closed box (every side a wall or periodic), else kFull.
+enum class GravityForm { kAuto, kBuoyancy, kFull };
+
 enum class DiagnosticsKind { kNone, kMeniscus, kDrop, kFreeDrop };
 
 struct Params {
@@ -115,6 +122,12 @@ struct Params {
   // field (momentum.h); false is the paper's f^4.
   bool artificial_stress_gradient_free = true;
   Vec2 gravity = Vec2::Zero();
+  GravityForm gravity_form = GravityForm::kAuto;
+  // A ramp of the body force: from `gravity` at gravity_ramp_start to gravity_ramp_to at
+  // gravity_ramp_end (s), linearly, held after; a component left NaN keeps gravity's. Both NaN:
+  // no ramp. Equal times make it a step.
+  Vec2 gravity_ramp_to = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+  double gravity_ramp_start = 0, gravity_ramp_end = 0;
   double damping_rate = 0;  // 1/s; a drag -rate * v that speeds the approach to equilibrium
   double damping_until = std::numeric_limits<double>::infinity();  // s; acts while t < until
 
@@ -130,6 +143,41 @@ struct Params {
   double equilibrium_fraction = 0.2;  // the last part of the run averaged as "equilibrium"
 
   double h() const { return h_over_dx * dx; }
+  // Every side a wall or on a periodic axis: nothing bounds the fluid but walls.
+  bool ClosedBox() const {
+    for (int s = 0; s < 4; ++s)
+      if (!walls[s].present && !periodic[(s == kLeft || s == kRight) ? 0 : 1]) return false;
+    return true;
+  }
+  bool BuoyancyForm() const {
+    return gravity_form == GravityForm::kBuoyancy ||
+           (gravity_form == GravityForm::kAuto && ClosedBox());
+  }
+  // rho_ref of the buoyancy form: the first phase that is not the main one (the main one if it is
+  // alone); 0 in the full form.
+  double HydrostaticReferenceDensity() const {
+    if (!BuoyancyForm() || phases.empty()) return 0;
+    for (size_t k = 0; k < phases.size(); ++k)
+      if (static_cast<int>(k) != main_phase) return phases[k].rest_density;
+    return phases[main_phase].rest_density;
+  }
+  bool GravityRamps() const {
+    return !std::isnan(gravity_ramp_to.x()) || !std::isnan(gravity_ramp_to.y());
+  }
+  // The body force at time t, the ramp's where there is one.
+  Vec2 GravityAt(double t) const {
+    if (!GravityRamps() || t < gravity_ramp_start) return gravity;
+    Vec2 to = gravity;
+    for (int a = 0; a < 2; ++a)
+      if (!std::isnan(gravity_ramp_to[a])) to[a] = gravity_ramp_to[a];
+    if (t >= gravity_ramp_end) return to;
+    const double f = (t - gravity_ramp_start) / (gravity_ramp_end - gravity_ramp_start);
+    return gravity + f * (to - gravity);
+  }
+  // The body force per unit mass on a particle of `phase` at time t: g(t) (1 - rho_ref / rho_0).
+  Vec2 BodyAcceleration(int phase, double t) const {
+    return GravityAt(t) * (1.0 - HydrostaticReferenceDensity() / phases[phase].rest_density);
+  }
   // The angle a caption or panel shows: the floor's where there is one, else the left wall's.
   const WallSpec& ShownWall() const { return walls[walls[kBottom].present ? kBottom : kLeft]; }
   double ShownContactAngle() const { return ShownWall().contact_angle_deg; }

@@ -5,6 +5,8 @@
 #include <numbers>
 
 #include "drop_mode.h"
+#include "sessile_drop.h"
+#include "wall_frame.h"
 
 namespace droplab {
 
@@ -17,6 +19,14 @@ bool StartsAsEllipse(const Params& p) {
     if (f.phase == p.main_phase && f.shape == Shape::kEllipse && f.radii.x() != f.radii.y())
       return true;
   return false;
+}
+
+double PressingCurvature(const Params& p) {
+  const WallFrame f = FrameOf(p, p.diagnostics_wall);
+  const double towards_wall = -f.inward * p.GravityAt(p.t_end)[f.across];
+  if (towards_wall == 0 || p.phases.size() < 2) return 0;
+  const double around = p.phases[p.main_phase == 0 ? 1 : 0].rest_density;
+  return (p.phases[p.main_phase].rest_density - around) * towards_wall / p.sigma;
 }
 
 Diagnostics ReferenceAnswers(const Params& p, int n_main) {
@@ -42,9 +52,18 @@ Diagnostics ReferenceAnswers(const Params& p, int n_main) {
     const double deg = p.walls[p.diagnostics_wall].contact_angle_deg;
     const double th = deg * kPi / 180.0;
     const double area = n_main * p.dx * p.dx;
-    const double R = std::sqrt(area / (th - std::sin(th) * std::cos(th)));
-    d.names = {"contact_length", "angle_left", "angle_right", "height"};
-    d.values = {2 * R * std::sin(th), deg, deg, R * (1 - std::cos(th))};
+    const double b = PressingCurvature(p);
+    if (b != 0) {
+      // The fitted angles read a circle through the interface near the wall, which a drop
+      // flattened by a body force is not: only its extent has a reference.
+      const SessileDrop drop = SessileDropShape(area, th, b);
+      d.names = {"contact_length", "height"};
+      d.values = {drop.contact_length, drop.height};
+    } else {
+      const double R = std::sqrt(area / (th - std::sin(th) * std::cos(th)));
+      d.names = {"contact_length", "angle_left", "angle_right", "height"};
+      d.values = {2 * R * std::sin(th), deg, deg, R * (1 - std::cos(th))};
+    }
     // A drop on a wall with a hysteresis window is there to stay put (contact_hysteresis.h).
     if (p.walls[p.diagnostics_wall].HasWindow()) {
       d.names.push_back("contact_drift");

@@ -1,12 +1,14 @@
 #pragma once
-// Analytic equilibrium answers at zero gravity (METHOD.md section 6), named as the diagnostics.
+// Analytic equilibrium answers (METHOD.md section 6), named as the diagnostics.
 // Meniscus between walls a width W apart, contact angle theta through the main phase (taken from
 // the left wall): R = W / (2 |cos theta|), A_seg = R^2 (|pi/2 - theta| - |cos theta| sin theta),
 // the level at the wall moves by sign(cos theta) A_seg / W and the centre by that minus
 // sign(cos theta) R (1 - sin theta).
 // Drop on the wall Params::diagnostics_wall with area A = N_main dx^2: A = R^2 (theta - sin theta
 // cos theta), contact_length = 2 R sin theta, height = R (1 - cos theta), both angles theta (theta:
-// the wall's static angle); with a hysteresis window on that wall, contact_drift 0. Free drop of
+// the wall's static angle); with a hysteresis window on that wall, contact_drift 0. With a body
+// force across that wall the drop is the Young-Laplace shape of sessile_drop.h instead (contact
+// length and height only). Free drop of
 // area A = N_main dx^2 = pi R^2: pressure_jump = sigma / R (2D Laplace), deformation 0 and every
 // speed 0 at rest (what moves is spurious). A drop that starts as an ellipse oscillates in the n =
 // 2 mode: period and decay_rate are those of the least damped normal mode of the viscous linear
@@ -21,6 +23,10 @@ double AreaRadius(const Params& params, int main_phase_particles);
 
 // Whether the main phase is filled into an ellipse that is not a circle: the drop oscillates.
 bool StartsAsEllipse(const Params& params);
+
+// b = (rho_main - rho_around) g_w / sigma of sessile_drop.h for the diagnostics wall, g_w the
+// body force's component towards it (the other phase around the drop); 0 without one.
+double PressingCurvature(const Params& params);
 
 // Names and values of the answers this case has (none for a case without diagnostics).
 Diagnostics ReferenceAnswers(const Params& params, int main_phase_particles);

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "contact_hysteresis.h"
 #include "momentum.h"
@@ -111,6 +112,11 @@ void Solver::SetContactWindow(int side, double receding, double advancing) {
 }
 
 void Solver::SetSurfaceTension(double sigma) { params_.sigma = sigma; }
+
+void Solver::SetGravity(const Vec2& g) {
+  params_.gravity = g;
+  params_.gravity_ramp_to = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+}
 
 void Solver::SetDamping(double rate) {
   params_.damping_rate = rate;

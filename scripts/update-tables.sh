@@ -19,11 +19,22 @@
 #   scripts/update-tables.sh --only NAME...   just these (keys accuracy convergence hysteresis
 #                                             speed profile time_to_answer render_speed
 #                                             recording session_speed studies)
+#   scripts/update-tables.sh --rows RUN...    the accuracy table's rows of these validation runs
+#                                             run again and put in place of theirs (new runs
+#                                             added at the end) in out/validate/tables.md, which
+#                                             a whole accuracy run made before; then the
+#                                             accuracy and convergence tables from it
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tables="keys accuracy convergence hysteresis speed profile time_to_answer render_speed recording session_speed studies"
 only=""
-if [[ ${1:-} == --only ]]; then
+rows=""
+if [[ ${1:-} == --rows ]]; then
+  shift
+  [[ -n ${1:-} ]] || { echo "update-tables.sh: --rows needs validation run names (droplab validate --help)" >&2; exit 1; }
+  rows="$*"
+  only=" accuracy convergence "
+elif [[ ${1:-} == --only ]]; then
   shift
   for n in "$@"; do
     [[ " $tables " == *" $n "* ]] || { echo "update-tables.sh: no table named '$n' (tables: $tables)" >&2; exit 1; }
@@ -31,7 +42,7 @@ if [[ ${1:-} == --only ]]; then
   only=" $* "
   [[ -n ${1:-} ]] || { echo "update-tables.sh: --only needs table names ($tables)" >&2; exit 1; }
 elif [[ -n ${1:-} ]]; then
-  echo "usage: scripts/update-tables.sh [--only NAME...]   (tables: $tables)" >&2
+  echo "usage: scripts/update-tables.sh [--only NAME... | --rows RUN...]   (tables: $tables)" >&2
   exit 1
 fi
 want() { [[ -z $only || $only == *" $1 "* ]]; }
@@ -54,10 +65,43 @@ if want accuracy; then
 mkdir -p out/validate
 # A run that blows up is a row of the table that says so (validate then exits 1): the table is
 # still written, and the other tables made from it.
-build/app/droplab validate --out out/validate > out/validate/tables.md ||
-  echo "update-tables.sh: some validation runs failed; their rows say how" >&2
+if [[ -z $rows ]]; then
+  build/app/droplab validate --out out/validate > out/validate/tables.md ||
+    echo "update-tables.sh: some validation runs failed; their rows say how" >&2
+  echo "Measured on $machine, $(date -u +%Y-%m-%d), by \`scripts/update-tables.sh\`." > out/validate/measured.txt
+else
+  [[ -f out/validate/tables.md && -f out/validate/measured.txt ]] ||
+    { echo "update-tables.sh: --rows needs a whole accuracy run first (--only accuracy)" >&2; exit 1; }
+  # shellcheck disable=SC2086  # run names are words
+  build/app/droplab validate $rows --out out/validate > out/validate/rows.md ||
+    echo "update-tables.sh: some validation runs failed; their rows say how" >&2
+  # Each of the two tables (quantities, then timings) begins at a "| run |" header; a run's rows
+  # in rows.md take the place of its rows in tables.md, a run new to it goes at its table's end.
+  awk -F'|' '
+    function trim(x) { gsub(/^ +| +$/, "", x); return x }
+    function flush() { for (k = 1; k <= count[t]; ++k) if (!done[t, order[t, k]]) printf "%s", fresh[t, order[t, k]] }
+    FNR == NR {
+      if ($0 ~ /^\| run \|/) ++t
+      else if (t && $0 ~ /^\| / && $0 !~ /^\| ---/) {
+        r = trim($2); if (!((t, r) in fresh)) order[t, ++count[t]] = r
+        fresh[t, r] = fresh[t, r] $0 "\n"
+      }
+      next
+    }
+    FNR == 1 { t = 0 }
+    /^\| run \|/ { if (t) flush(); ++t; print; next }
+    t && /^\| / && !/^\| ---/ {
+      r = trim($2)
+      if ((t, r) in fresh) { if (!done[t, r]) printf "%s", fresh[t, r]; done[t, r] = 1; next }
+    }
+    t && !/^\|/ { flush(); for (k = 1; k <= count[t]; ++k) done[t, order[t, k]] = 1 }
+    { print }
+    END { flush() }' out/validate/rows.md out/validate/tables.md > out/validate/tables.md.new
+  mv out/validate/tables.md.new out/validate/tables.md
+  echo "$(sed 's/, by `scripts.*//' out/validate/measured.txt); the rows of $rows on $(date -u +%Y-%m-%d); by \`scripts/update-tables.sh\`." > out/validate/measured.txt
+fi
 {
-  echo "Measured on $machine, $(date -u +%Y-%m-%d), by \`scripts/update-tables.sh\`."
+  cat out/validate/measured.txt
   echo
   cat out/validate/tables.md
 } | replace README.md accuracy

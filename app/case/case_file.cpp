@@ -313,6 +313,17 @@ void CheckTogether(const std::string& file, const toml::table& root, Params& p) 
            "the box must hold a whole number of particles.dx; it holds " + std::to_string(cells));
   }
 
+  if (p.GravityRamps() && p.gravity_ramp_end < p.gravity_ramp_start)
+    Fail(file, At(root, "gravity.ramp_end"), "gravity.ramp_end",
+         "expected a time at or after gravity.ramp_start (" + ShowNumber(p.gravity_ramp_start) +
+             " s)");
+  if (p.gravity_form == GravityForm::kBuoyancy && !p.ClosedBox())
+    for (int s = 0; s < 4; ++s)
+      if (!p.walls[s].present && !p.periodic[(s == kLeft || s == kRight) ? 0 : 1])
+        Fail(file, At(root, "gravity.form"), "gravity.form",
+             std::string("\"buoyancy\" needs a closed box, but the ") + kSideNames[s] +
+                 " side is open (no wall, not periodic): a free surface needs \"full\"");
+
   const toml::array& fills = *root.get("fill")->as_array();
   for (size_t e = 0; e < p.fills.size(); ++e) {
     const toml::node& t = *fills.get(e);

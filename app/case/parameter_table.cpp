@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "engine/solver.h"
+#include "engine/wall_frame.h"
 
 namespace droplab {
 namespace {
@@ -384,10 +385,47 @@ std::vector<Key> MakeKeys() {
               "f^4, which carries 6 % of it (the Laplace jump then reads 5 % low; README, Where "
               "the method differs)",
               [](Case& c) -> bool& { return c.params.artificial_stress_gradient_free; }));
-  add(NumberKey("gravity.x", "m/s^2", N::kOptional, {}, "body acceleration, x",
-                [](Case& c, int) -> double& { return c.params.gravity.x(); }));
-  add(NumberKey("gravity.y", "m/s^2", N::kOptional, {}, "body acceleration, y",
-                [](Case& c, int) -> double& { return c.params.gravity.y(); }));
+  // The body force along the drop's wall is a slider, live: a class sees the drop hold, then
+  // slide past the threshold (README, Body forces). +-40,000 m/s^2 is about four times the
+  // paper's drop's 2D Furmidge threshold for a window of 30 degrees.
+  for (int axis = 0; axis < 2; ++axis) {
+    Key g = NumberKey(axis ? "gravity.y" : "gravity.x", "m/s^2", N::kOptional, {},
+                      axis ? "body acceleration, y" : "body acceleration, x",
+                      [axis](Case& c, int) -> double& { return c.params.gravity[axis]; });
+    g.widget = Widget{"Body force along the wall", -4e4f, 4e4f, 1, "%.0f m/s^2"};
+    g.live = [axis](Solver& s, double v) {
+      Vec2 now = s.params().gravity;
+      now[axis] = v;
+      s.SetGravity(now);
+    };
+    g.shown = [axis](const Params& p) {
+      return p.diagnostics == DiagnosticsKind::kDrop &&
+             FrameOf(p, p.diagnostics_wall).along() == axis;
+    };
+    add(g);
+  }
+  for (int axis = 0; axis < 2; ++axis)
+    add(WithDefault(
+        NumberKey(axis ? "gravity.ramp_y" : "gravity.ramp_x", "m/s^2", N::kOptional, {},
+                  std::string("the body force's ") + (axis ? "y" : "x") +
+                      " the ramp goes to, linearly from gravity." + (axis ? "y" : "x") +
+                      " between gravity.ramp_start and gravity.ramp_end, and holds after; a "
+                      "slider moved ends the ramp",
+                  [axis](Case& c, int) -> double& { return c.params.gravity_ramp_to[axis]; }),
+        axis ? "gravity.y (no ramp)" : "gravity.x (no ramp)"));
+  add(NumberKey("gravity.ramp_start", "s", N::kOptional, AtLeast(0), "when the ramp starts",
+                [](Case& c, int) -> double& { return c.params.gravity_ramp_start; }));
+  add(NumberKey("gravity.ramp_end", "s", N::kOptional, AtLeast(0),
+                "when the ramp reaches its end value; equal to gravity.ramp_start, a step",
+                [](Case& c, int) -> double& { return c.params.gravity_ramp_end; }));
+  add(ChoiceKey<GravityForm>(
+      "gravity.form", N::kOptional, {"auto", "buoyancy", "full"},
+      "how the body force enters: \"buoyancy\" takes the surrounding phase's hydrostatic "
+      "pressure out of the pressure (that phase feels no force, the others their buoyancy; "
+      "needs a closed box), \"full\" puts g on every particle and its whole hydrostatic "
+      "pressure in the equation of state (the paper), \"auto\" is buoyancy in a closed box, "
+      "else full (README, Body forces)",
+      [](Case& c, int) -> GravityForm& { return c.params.gravity_form; }));
   add(WithWidget(NumberKey("damping.rate", "1/s", N::kOptional, AtLeast(0),
                            "velocity drag -rate v that speeds up the approach to equilibrium; 0 "
                            "is off",

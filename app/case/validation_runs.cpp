@@ -218,6 +218,17 @@ const std::vector<ValidationRun>& ValidationRuns() {
                  "wetting_60 on the left wall, the box turned on its side"});
     for (const char* name : {"wetting_60_ceiling", "wetting_60_left_wall"})
       r.push_back(at_twice_resolution(FindIn(r, name), "2.5e-6"));
+    // The 60 degree drop pressed on the floor by a body force across it (the oil, lighter, is
+    // pushed down by gravity.y > 0), at Bond numbers (rho_water - rho_oil) g R^2 / sigma of 0.5
+    // and 2 for R = 0.06 mm: the 2D Young-Laplace shape of its area (engine/sessile_drop.h).
+    for (const auto& [bond, g] : {std::pair{"0.5", "38731"}, std::pair{"2", "154924"}})
+      r.push_back({std::string("wetting_60_bond_") + bond,
+                   "wetting",
+                   {"surface.contact_angle=60", "damping.rate=1e4", "time.end=1.5e-3",
+                    std::string("gravity.y=") + g, "diagnostics.equilibrium_fraction=0.25"},
+                   {"contact_length", "height"},
+                   std::string("wetting_60 under gravity.y = ") + g + " m/s^2 (Bond number " +
+                       bond + "), drag 1e4/s, 1.5 ms, last quarter averaged"});
     // The paper's own wall rules (METHOD.md section 3 as written: the wall copies the colour in
     // front of it, every contact-line particle within 2h is turned, the wall particles' normals
     // take part in the curvature), to show what the defaults change. Not run by the tests.

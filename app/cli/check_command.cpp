@@ -2,10 +2,12 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,6 +22,45 @@ namespace {
 // The timed sample: at least this many steps, and more until this much wall time has passed.
 constexpr int kSampleSteps = 10;
 constexpr double kSampleSeconds = 1.0;
+
+// The hydrostatic pressure the body force leaves in the pressure, rho g across the box at most:
+// where it exceeds what keeps the fluid in compression (the background pressure, or the case's
+// own capillary pressures) one end of the box goes into tension (momentum.h).
+void PrintBodyForce(const Params& p) {
+  const Vec2 end = p.GravityAt(std::numeric_limits<double>::infinity());
+  if (p.gravity == Vec2::Zero() && end == Vec2::Zero()) return;
+  const Vec2 box = p.domain_max - p.domain_min;
+  const Vec2 g = p.gravity.cwiseAbs().cwiseMax(end.cwiseAbs());
+  const double across = g.x() * box.x() + g.y() * box.y();
+  const double rho_ref = p.HydrostaticReferenceDensity();
+  double left = 0, full = 0;
+  for (const Phase& ph : p.phases) {
+    left = std::max(left, std::abs(ph.rest_density - rho_ref) * across);
+    full = std::max(full, ph.rest_density * across);
+  }
+  std::printf("body force: g = (%.6g, %.6g) m/s^2, ", p.gravity.x(), p.gravity.y());
+  if (p.GravityRamps())
+    std::printf("ramped to (%.6g, %.6g) m/s^2 from %.6g to %.6g s, ", end.x(), end.y(),
+                p.gravity_ramp_start, p.gravity_ramp_end);
+  if (p.BuoyancyForm()) {
+    const Phase* ref = nullptr;
+    for (const Phase& ph : p.phases)
+      if (ph.rest_density == rho_ref) ref = &ph;
+    std::printf("buoyancy form (the %s's hydrostatic pressure taken out, gravity.form)\n",
+                ref ? ref->name.c_str() : "reference phase");
+    std::printf(
+        "hydrostatic pressure left across the box: at most %.4g Pa (the full form: %.4g Pa)\n",
+        left, full);
+  } else {
+    std::printf(
+        "full form (gravity.form)\nhydrostatic pressure across the box: %.4g Pa against a "
+        "background pressure of %.4g Pa%s\n",
+        full, p.background_pressure,
+        full > p.background_pressure && p.ClosedBox()
+            ? ": one end goes into tension; gravity.form = \"buoyancy\" avoids it"
+            : "");
+  }
+}
 
 void PrintCase(const Case& c, const Solver& solver) {
   const Params& p = solver.params();
@@ -47,6 +88,7 @@ void PrintCase(const Case& c, const Solver& solver) {
   std::printf("steps to time.end = %.6g s: about %.0f at the first step\n", p.t_end,
               std::ceil(p.t_end / l.Min()));
   std::printf("output rows: %.0f (every %.6g s)\n", e.rows, p.output_interval);
+  PrintBodyForce(p);
 }
 
 // Times a few steps and scales them to the whole run.

@@ -64,8 +64,9 @@ TEST(Panels, ParameterSlidersComeFromTheTable) {
     EXPECT_TRUE(k.range.Contains(widget.min / widget.scale)) << k.range.Text();
     EXPECT_TRUE(k.range.Contains(widget.max / widget.scale)) << k.range.Text();
   }
-  // contact angle, advancing and receding angles, surface tension, shear peak, damping, spacing
-  EXPECT_EQ(sliders, 7);
+  // contact angle, advancing and receding angles, surface tension, body force along the floor,
+  // shear peak, damping, spacing
+  EXPECT_EQ(sliders, 8);
 }
 
 // A tank whose side walls differ from its floor gets sliders per wall, each starting at that
@@ -103,6 +104,25 @@ TEST(Panels, WallsThatDifferGetTheirOwnSliders) {
   const std::map<std::string, WidgetInfo> one = DrawnWidgets(alike, alike_engine);
   EXPECT_EQ(one.count("Contact angle"), 1u);
   EXPECT_EQ(one.count("Left wall angle"), 0u);
+}
+
+// The body force slider moves the component along the drop's wall only: gravity.x for a drop on
+// the floor, gravity.y for one on a side wall.
+TEST(Panels, TheBodyForceSliderActsAlongTheDropsWall) {
+  const Case floor = LoadCase(test::CasePath("incline"));
+  EngineThread engine(floor.params, /*start_paused=*/true);
+  const std::map<std::string, WidgetInfo> shown = DrawnWidgets(floor, engine);
+  ASSERT_EQ(shown.count("Body force along the wall"), 1u);
+  EXPECT_EQ(shown.at("Body force along the wall").value, Shown(floor.params.gravity.x()));
+  engine.Send({"gravity.x", 2e4});
+  engine.WaitIdle();
+  EXPECT_EQ(engine.CurrentParams().gravity, Vec2(2e4, 0));
+
+  const Case side = LoadCase(test::CasePath("wetting"), {"diagnostics.wall=left"});
+  const Key* x = FindKey("gravity.x");
+  const Key* y = FindKey("gravity.y");
+  EXPECT_FALSE(x->shown(side.params));
+  EXPECT_TRUE(y->shown(side.params));
 }
 
 TEST(Panels, OnlyLiveKeysReachTheRunningEngine) {
