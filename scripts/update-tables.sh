@@ -179,6 +179,16 @@ spurious currents, mean speed, stress force (m/s);currents_12_stress currents_12
 30 degree tank, wall rise, stress force (mm);tank_30_stress tank_30_fine_stress;62.5 31.25;rise_left
 60 degree tank, wall rise, stress force (mm);tank_60_stress tank_60_fine_stress;62.5 31.25;rise_left
 120 degree tank, wall rise, stress force (mm);tank_120_stress tank_120_fine_stress;62.5 31.25;rise_left
+advancing stop at 70 degrees, contact length (mm);hysteresis_advancing hysteresis_advancing_fine;5 2.5;contact_length
+receding stop at 100 degrees, contact length (mm);hysteresis_receding hysteresis_receding_fine;5 2.5;contact_length
+pinned drop, contact drift (mm);hysteresis_pinned hysteresis_pinned_fine;5 2.5;contact_drift
+incline at 0.8 g*, contact drift (mm);incline_0.8 incline_0.8_fine;5 2.5;contact_drift
+incline at 1.25 g*, contact drift (mm);incline_1.25 incline_1.25_fine;5 2.5;contact_drift
+advancing stop at 70 degrees, contact length, stress force (mm);hysteresis_advancing_stress hysteresis_advancing_fine_stress;5 2.5;contact_length
+receding stop at 100 degrees, contact length, stress force (mm);hysteresis_receding_stress hysteresis_receding_fine_stress;5 2.5;contact_length
+pinned drop, contact drift, stress force (mm);hysteresis_pinned_stress hysteresis_pinned_fine_stress;5 2.5;contact_drift
+incline at 0.8 g*, contact drift, stress force (mm);incline_0.8_stress incline_0.8_fine_stress;5 2.5;contact_drift
+incline at 1.25 g*, contact drift, stress force (mm);incline_1.25_stress incline_1.25_fine_stress;5 2.5;contact_drift
 GROUPS
 } | replace README.md convergence
 # The undamped drops' contact length against interFoam's (../shared/reference/vof, README there).

@@ -186,6 +186,13 @@ const std::vector<ValidationRun>& ValidationRuns() {
                  "from hysteresis_advancing, one static angle of 50 deg, drag 1e4/s, 0.5 ms: "
                  "spreads",
                  "hysteresis_advancing"});
+    // The same at twice the paper's resolution, each from its own resolution's start.
+    for (const char* name : {"hysteresis_advancing", "hysteresis_receding", "hysteresis_pinned",
+                             "hysteresis_static_50"}) {
+      ValidationRun fine = at_twice_resolution(FindIn(r, name), "2.5e-6");
+      if (!fine.restart_from.empty()) fine.restart_from += "_fine";
+      r.push_back(fine);
+    }
     // The incline (cases/incline.toml, window [40, 70]) from wetting_60's settled drop, at 0.8
     // and 1.25 times the 2D Furmidge threshold g* = sigma (cos 40 - cos 70) / (|drho| A) =
     // 1.0558e4 m/s^2 for its 448 oil particles, 1 ms: below it the drop deforms and stops.
@@ -199,6 +206,13 @@ const std::vector<ValidationRun>& ValidationRuns() {
            {"contact_drift"},
            std::string("from wetting_60, gravity.x = ") + g + " m/s^2 along the floor, 1 ms",
            "wetting_60"});
+    // At twice the resolution the drop has four times the particles and the same area, so the
+    // same g*.
+    for (const char* name : {"incline_0.8", "incline_1.25"}) {
+      ValidationRun fine = at_twice_resolution(FindIn(r, name), "2.5e-6");
+      fine.restart_from += "_fine";
+      r.push_back(fine);
+    }
     // The 60 degree drop on the ceiling and on the left wall (the box turned with it): the
     // floor's contact length, whichever wall the drop is on.
     r.push_back({"wetting_60_ceiling",
@@ -242,8 +256,8 @@ const std::vector<ValidationRun>& ValidationRuns() {
       r.push_back(paper);
     }
     // The surface stress force (surface.force = "stress") beside the CSF rows: the free drops,
-    // the drops and tanks and the any-wall drops at two resolutions, hysteresis and the incline
-    // at the paper's, each restarted from its own force's start (README, "Convergence").
+    // the drops, tanks, any-wall drops, hysteresis and incline at two resolutions, each
+    // restarted from its own force's start (README, "Convergence").
     for (const char* name : {"laplace_12",
                              "laplace_12_half_dx",
                              "oscillation_12",
@@ -271,8 +285,14 @@ const std::vector<ValidationRun>& ValidationRuns() {
                              "hysteresis_receding",
                              "hysteresis_pinned",
                              "hysteresis_static_50",
+                             "hysteresis_advancing_fine",
+                             "hysteresis_receding_fine",
+                             "hysteresis_pinned_fine",
+                             "hysteresis_static_50_fine",
                              "incline_0.8",
                              "incline_1.25",
+                             "incline_0.8_fine",
+                             "incline_1.25_fine",
                              "wetting_60_ceiling",
                              "wetting_60_left_wall",
                              "wetting_60_ceiling_fine",
