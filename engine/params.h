@@ -143,23 +143,30 @@ struct Params {
   double equilibrium_fraction = 0.2;  // the last part of the run averaged as "equilibrium"
 
   double h() const { return h_over_dx * dx; }
+  // A side with no wall and not on a periodic axis: a free surface bounds the fluid there.
+  bool SideOpen(int side) const {
+    return !walls[side].present && !periodic[(side == kLeft || side == kRight) ? 0 : 1];
+  }
   // Every side a wall or on a periodic axis: nothing bounds the fluid but walls.
   bool ClosedBox() const {
     for (int s = 0; s < 4; ++s)
-      if (!walls[s].present && !periodic[(s == kLeft || s == kRight) ? 0 : 1]) return false;
+      if (SideOpen(s)) return false;
     return true;
+  }
+  // The phase around the main one: the first that is not the main one (the main one if alone).
+  int SurroundingPhase() const {
+    for (size_t k = 0; k < phases.size(); ++k)
+      if (static_cast<int>(k) != main_phase) return static_cast<int>(k);
+    return main_phase;
   }
   bool BuoyancyForm() const {
     return gravity_form == GravityForm::kBuoyancy ||
            (gravity_form == GravityForm::kAuto && ClosedBox());
   }
-  // rho_ref of the buoyancy form: the first phase that is not the main one (the main one if it is
-  // alone); 0 in the full form.
+  // rho_ref of the buoyancy form, the surrounding phase's density; 0 in the full form.
   double HydrostaticReferenceDensity() const {
     if (!BuoyancyForm() || phases.empty()) return 0;
-    for (size_t k = 0; k < phases.size(); ++k)
-      if (static_cast<int>(k) != main_phase) return phases[k].rest_density;
-    return phases[main_phase].rest_density;
+    return phases[SurroundingPhase()].rest_density;
   }
   bool GravityRamps() const {
     return !std::isnan(gravity_ramp_to.x()) || !std::isnan(gravity_ramp_to.y());

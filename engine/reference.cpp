@@ -25,7 +25,7 @@ double PressingCurvature(const Params& p) {
   const WallFrame f = FrameOf(p, p.diagnostics_wall);
   const double towards_wall = -f.inward * p.GravityAt(p.t_end)[f.across];
   if (towards_wall == 0 || p.phases.size() < 2) return 0;
-  const double around = p.phases[p.main_phase == 0 ? 1 : 0].rest_density;
+  const double around = p.phases[p.SurroundingPhase()].rest_density;
   return (p.phases[p.main_phase].rest_density - around) * towards_wall / p.sigma;
 }
 
@@ -76,7 +76,7 @@ Diagnostics ReferenceAnswers(const Params& p, int n_main) {
     d.values = {p.sigma / R, 0.0, 0.0, 0.0};
     if (StartsAsEllipse(p)) {
       const Phase& in = p.phases[p.main_phase];
-      const Phase& out = p.phases[p.main_phase == 0 ? 1 : 0];
+      const Phase& out = p.phases[p.SurroundingPhase()];
       const DropFluids fluids{
           R, in.rest_density, in.viscosity, out.rest_density, out.viscosity, p.sigma, 2};
       const std::complex<double> mode = NormalMode(fluids);

@@ -317,9 +317,9 @@ void CheckTogether(const std::string& file, const toml::table& root, Params& p) 
     Fail(file, At(root, "gravity.ramp_end"), "gravity.ramp_end",
          "expected a time at or after gravity.ramp_start (" + ShowNumber(p.gravity_ramp_start) +
              " s)");
-  if (p.gravity_form == GravityForm::kBuoyancy && !p.ClosedBox())
+  if (p.gravity_form == GravityForm::kBuoyancy)
     for (int s = 0; s < 4; ++s)
-      if (!p.walls[s].present && !p.periodic[(s == kLeft || s == kRight) ? 0 : 1])
+      if (p.SideOpen(s))
         Fail(file, At(root, "gravity.form"), "gravity.form",
              std::string("\"buoyancy\" needs a closed box, but the ") + kSideNames[s] +
                  " side is open (no wall, not periodic): a free surface needs \"full\"");

@@ -43,11 +43,8 @@ void PrintBodyForce(const Params& p) {
     std::printf("ramped to (%.6g, %.6g) m/s^2 from %.6g to %.6g s, ", end.x(), end.y(),
                 p.gravity_ramp_start, p.gravity_ramp_end);
   if (p.BuoyancyForm()) {
-    const Phase* ref = nullptr;
-    for (const Phase& ph : p.phases)
-      if (ph.rest_density == rho_ref) ref = &ph;
     std::printf("buoyancy form (the %s's hydrostatic pressure taken out, gravity.form)\n",
-                ref ? ref->name.c_str() : "reference phase");
+                p.phases[p.SurroundingPhase()].name.c_str());
     std::printf(
         "hydrostatic pressure left across the box: at most %.4g Pa (the full form: %.4g Pa)\n",
         left, full);
