@@ -1,91 +1,20 @@
 #include "contact_hysteresis.h"
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
-#include <numbers>
-#include <tuple>
+#include <array>
 
 #include "wall_frame.h"
 
 namespace droplab {
-namespace {
-
-constexpr double kDegToRad = std::numbers::pi / 180.0;
-
-// The angle, through the main phase, at which the interface beyond the wall's reach meets the
-// wall: the angle a drop's diagnostics fit (diagnostics.h), read near the line. Each particle
-// near the 0.5 level of cbar between 2h + 2 dx and 2h + 14 dx from the wall and within 16 dx
-// along it of `at`, whose normal lies within 60 degrees of the line's `direction` (so that the
-// other side of a small drop is left out), is followed down to the wall on the circle of its
-// own curvature: on an arc, nhat . nhat_w falls by kappa v over a height v, so cos(theta) =
-// nhat . nhat_w - kappa v. The estimates are averaged, weighted by |n|. Near the wall the
-// interface bends towards the imposed angle, over more than the kernel's reach: read from 2h
-// to 2h + 6 dx, a drop receding at 100 degrees read 2 to 4 degrees below its fitted angle and
-// crept on, stopping 4 to 5 % short of its cap; from 2h + 2 dx to 2h + 14 dx, 2 % (README,
-// Contact-angle hysteresis). NaN where no particle qualifies.
-double ArcAngle(const Params& p, const State& s, int side, double at, const Vec2& direction,
-                const Vec2& wall_normal) {
-  const double h = p.h(), dx = p.dx;
-  const WallFrame f = FrameOf(p, side);
-  const int a = f.along();
-  double sum = 0, weight = 0;
-  for (int i = 0; i < s.n_fluid; ++i) {
-    if (!s.reliable[i] || std::abs(s.cbar[i] - 0.5) > 0.25) continue;
-    const Vec2& x = s.pos[i];
-    const double v = f.Distance(x);
-    if (v < 2 * h + 2 * dx || v > 2 * h + 14 * dx || std::abs(x[a] - at) > 16 * dx) continue;
-    const Vec2& n = s.normal[i];
-    const double mag = n.norm();
-    if (!(mag > 0) || n.dot(direction) < 0.5 * mag) continue;
-    const Vec2 on_level = x + (0.5 - s.cbar[i]) / (mag * mag) * n;
-    const double cos_theta =
-        n.dot(wall_normal) / mag - s.curvature[i] * f.Distance(on_level);
-    sum += mag * cos_theta;
-    weight += mag;
-  }
-  if (!(weight > 0)) return std::numeric_limits<double>::quiet_NaN();
-  return std::acos(std::clamp(sum / weight, -1.0, 1.0)) / kDegToRad;
-}
-
-}  // namespace
 
 std::vector<ContactLine> ApplyHysteresis(const Params& p, const std::vector<int>& contact, State& s,
                                          std::vector<Held>& held) {
   held.clear();
   const int nf = s.n_fluid;
-  // The contact-line particles on walls with a window, by wall and position along it (index on
-  // a tie, so that the grouping does not depend on threads or on the order they were found in).
-  std::vector<std::tuple<int, double, int>> on_wall;
-  for (int i = 0; i < nf; ++i) {
-    if (contact[i] < 0) continue;
-    const int side = s.wall_side[contact[i] - nf];
-    if (side < 0 || !p.walls[side].HasWindow()) continue;
-    on_wall.emplace_back(side, s.pos[i][1 - AcrossAxis(side)], i);
-  }
-  std::sort(on_wall.begin(), on_wall.end());
-
-  std::vector<ContactLine> lines;
-  std::vector<std::pair<size_t, size_t>> members;  // [first, last) in on_wall
-  const double gap = 2 * p.h();
-  for (size_t k = 0; k < on_wall.size(); ++k) {
-    const auto& [side, x, i] = on_wall[k];
-    if (lines.empty() || lines.back().side != side || x - lines.back().hi > gap) {
-      lines.push_back({side, x, x});
-      members.emplace_back(k, k);
-    }
-    lines.back().hi = x;
-    members.back().second = k + 1;
-  }
-  for (size_t l = 0; l < lines.size(); ++l) {
-    ContactLine& line = lines[l];
-    Vec2 n = Vec2::Zero();
-    for (size_t k = members[l].first; k < members[l].second; ++k)
-      n += s.normal[std::get<2>(on_wall[k])];
-    const Vec2& nw = s.wall_normal[contact[std::get<2>(on_wall[members[l].first])] - nf];
-    const double cos_m = n.norm() > 0 ? std::clamp(n.normalized().dot(nw), -1.0, 1.0) : 0.0;
-    const double arc = ArcAngle(p, s, line.side, 0.5 * (line.lo + line.hi), n.normalized(), nw);
-    line.measured_deg = std::isfinite(arc) ? arc : std::acos(cos_m) / kDegToRad;
+  std::array<bool, 4> windows{};
+  for (int side = 0; side < 4; ++side) windows[side] = p.walls[side].HasWindow();
+  std::vector<ContactLine> lines = FindContactLinesOn(p, contact, s, windows);
+  for (ContactLine& line : lines) {
     const WallSpec& w = p.walls[line.side];
     line.imposed_deg = std::clamp(line.measured_deg, w.receding(), w.advancing());
     line.pinned = line.imposed_deg == line.measured_deg;
@@ -107,17 +36,7 @@ std::vector<ContactLine> ApplyHysteresis(const Params& p, const std::vector<int>
   }
 
   // The wall particles take their wall's static angle, or the angle of a line within 3h.
-  const double reach = 3 * p.h();
-  for (int k = 0; k < s.n_wall(); ++k) {
-    const int side = s.wall_side[k];
-    if (side < 0 || !p.walls[side].HasWindow()) continue;
-    double deg = p.walls[side].contact_angle_deg;
-    const double x = s.pos[nf + k][1 - AcrossAxis(side)];
-    for (const ContactLine& line : lines)
-      if (line.side == side && x > line.lo - reach && x < line.hi + reach) deg = line.imposed_deg;
-    s.wall_cos[k] = std::cos(deg * kDegToRad);
-    s.wall_sin[k] = std::sin(deg * kDegToRad);
-  }
+  SetWallAnglesNearLines(p, lines, windows, s);
   return lines;
 }
 

@@ -219,6 +219,36 @@ std::vector<Vec2> InterfacePoints(const Solver& solver, const Vec2& lo, const Ve
   return pts;
 }
 
+namespace {
+
+// The dynamic angle and speed of the left and right contact lines under the contact-line force
+// (contact_line_force.h), as the solver's last evaluation found them: a drop's outermost lines
+// on its wall, a meniscus's lines on the left and the right wall. NaN where there is none.
+std::vector<double> LineReadings(const Solver& solver) {
+  const Params& p = solver.params();
+  const ContactLine* left = nullptr;
+  const ContactLine* right = nullptr;
+  const auto mid = [&](const ContactLine& l) {
+    return FrameOf(p, l.side).U(FrameOf(p, l.side).At(0.5 * (l.lo + l.hi), 0.0));
+  };
+  for (const ContactLine& line : solver.contact_lines()) {
+    if (p.diagnostics == DiagnosticsKind::kMeniscus) {
+      if (line.side == kLeft && !left) left = &line;
+      if (line.side == kRight && !right) right = &line;
+      continue;
+    }
+    if (line.side != p.diagnostics_wall) continue;
+    if (!left || mid(line) < mid(*left)) left = &line;
+    if (!right || mid(line) > mid(*right)) right = &line;
+  }
+  if (left == right && p.diagnostics == DiagnosticsKind::kDrop) right = nullptr;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  return {left ? left->measured_deg : nan, right ? right->measured_deg : nan,
+          left ? left->speed : nan, right ? right->speed : nan};
+}
+
+}  // namespace
+
 std::vector<std::string> DiagnosticNames(const Params& p) {
   std::vector<std::string> names;
   if (p.diagnostics == DiagnosticsKind::kMeniscus)
@@ -228,12 +258,18 @@ std::vector<std::string> DiagnosticNames(const Params& p) {
              "centroid_y",     "contact_left", "contact_right", "contact_speed", "wall_fraction"};
   if (p.diagnostics == DiagnosticsKind::kFreeDrop)
     names = {"pressure_jump", "deformation", "centroid_x", "centroid_y", "mean_speed"};
+  if (p.contact_model == ContactModel::kForce &&
+      (p.diagnostics == DiagnosticsKind::kDrop || p.diagnostics == DiagnosticsKind::kMeniscus))
+    for (const char* n :
+         {"line_angle_left", "line_angle_right", "line_speed_left", "line_speed_right"})
+      names.push_back(n);
   for (const char* n : {"kinetic_energy", "max_speed", "max_density_error"}) names.push_back(n);
   return names;
 }
 
 DiagnosticUnit UnitOf(const std::string& name) {
-  if (name.rfind("angle", 0) == 0) return {"deg", 1.0};
+  if (name.rfind("angle", 0) == 0 || name.rfind("line_angle", 0) == 0) return {"deg", 1.0};
+  if (name.rfind("line_speed", 0) == 0) return {"m/s", 1.0};
   if (name == "pressure_jump") return {"Pa", 1.0};
   if (name == "deformation" || name == "max_density_error" || name == "wall_fraction")
     return {"", 1.0};
@@ -262,6 +298,9 @@ Diagnostics Measure(const Solver& solver) {
   if (p.diagnostics == DiagnosticsKind::kDrop) d.values = Drop(solver);
 
   if (p.diagnostics == DiagnosticsKind::kFreeDrop) d.values = FreeDrop(solver);
+  if (p.contact_model == ContactModel::kForce &&
+      (p.diagnostics == DiagnosticsKind::kDrop || p.diagnostics == DiagnosticsKind::kMeniscus))
+    for (double v : LineReadings(solver)) d.values.push_back(v);
 
   double ke = 0, v_max = 0, err_max = 0;
   for (int i = 0; i < s.n_fluid; ++i) {

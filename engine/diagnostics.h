@@ -23,6 +23,10 @@
 //   disc, (a^2 - b^2) / (a^2 + b^2) for an ellipse with semi-axes a along x and b along y, so
 //   its sign follows an n = 2 oscillation); centroid_x, centroid_y; mean_speed of the fluid
 //   (with max_speed, the spurious currents).
+// Under the contact-line force (Params::contact_model = kForce), drops and menisci add
+//   line_angle_left, line_angle_right, the dynamic angle of each contact line as the force reads
+//   it (contact_lines.h), and line_speed_left, line_speed_right, its speed along the wall
+//   (positive advancing; contact_line_force.h).
 // Every case: kinetic_energy (J per metre of depth), max_speed, max_density_error.
 // A quantity that cannot be measured (no interface crossing found) is NaN.
 #include <string>

@@ -81,6 +81,12 @@ enum class WallColourRule { kAlongNormal, kAlongContactAngle };
 // cbar|).
 enum class SurfaceForceKind { kCsf, kStress };
 
+// How contact lines meet the wall: kAngle imposes the static angle (normals turned to it, the
+// wall colour continuing the interface at it, a window pinning lines kinematically:
+// wall_adhesion.h, contact_hysteresis.h), as the paper does; kForce moves them by the unbalanced
+// Young force, line friction and a static friction within the window (contact_line_force.h).
+enum class ContactModel { kAngle, kForce };
+
 // How a body force enters (momentum.h): kFull puts g on every particle and its hydrostatic
 // pressure in the equation of state, as the paper does; kBuoyancy takes the surrounding phase's
 // hydrostatic pressure rho_ref g . x out of the pressure analytically, exact where fluid fills
@@ -99,6 +105,10 @@ struct Params {
   double sigma = 0;    // interfacial tension, N/m
   WallColourRule wall_colour = WallColourRule::kAlongContactAngle;
   SurfaceForceKind surface_force = SurfaceForceKind::kCsf;
+  ContactModel contact_model = ContactModel::kAngle;
+  // zeta, Pa s: the contact-line force model's friction -zeta U per unit length on a line
+  // moving at U along the wall (contact_line_force.h).
+  double line_friction = 0;
   // Contact-line fluid particles closer than this to the wall surface get the turned normal
   // (wall_adhesion.h); in units of dx. 1 turns the first fluid layer only; METHOD.md turns all
   // within 2h (3 at h = 1.5 dx).

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "contact_hysteresis.h"
+#include "contact_line_force.h"
 #include "momentum.h"
 #include "setup.h"
 #include "surface_tension.h"
@@ -105,7 +106,7 @@ void Solver::SetContactWindow(int side, double receding, double advancing) {
   w.contact_angle_deg = std::clamp(w.contact_angle_deg, receding, advancing);
   AssignWallAngles(params_, state_);
   wall_readings_ = WallReadings{};  // its lists reach as far as the window moves the points
-  if (!params_.AnyWindow()) {
+  if (!params_.AnyWindow() && params_.contact_model == ContactModel::kAngle) {
     contact_lines_.clear();
     held_.clear();
   }
@@ -148,8 +149,13 @@ void Solver::Evaluate(double dt) {
   timer.Lap(kStageNormals);
   FindContactParticles(pairs_, params_.turned_depth_dx * params_.dx, params_.dx, s,
                        contact_scratch_, turned_scratch_, contact_r2_scratch_);
-  if (params_.AnyWindow()) contact_lines_ = ApplyHysteresis(params_, turned_scratch_, s, held_);
-  ApplyContactAngle(pairs_, params_.curvature_from_walls, contact_scratch_, turned_scratch_, s);
+  const bool forced = params_.contact_model == ContactModel::kForce;
+  if (forced) {
+    contact_lines_ = FindForcedContactLines(params_, turned_scratch_, s);
+  } else {
+    if (params_.AnyWindow()) contact_lines_ = ApplyHysteresis(params_, turned_scratch_, s, held_);
+    ApplyContactAngle(pairs_, params_.curvature_from_walls, contact_scratch_, turned_scratch_, s);
+  }
   timer.Lap(kStageAdhesion);
   Curvature(pairs_, params_.curvature_from_walls, s);
   timer.Lap(kStageCurvature);
@@ -162,7 +168,10 @@ void Solver::Evaluate(double dt) {
   for (size_t e = 0; e < params_.events.size(); ++e)
     if (params_.events[e].kind == ShearKind::kDrive && event_done_[e])
       ApplyShearDrive(params_, params_.events[e], s);
-  HoldAlongWalls(held_, s);
+  if (forced)
+    ApplyContactLineForce(params_, kernel_, dt, contact_lines_, s);
+  else
+    HoldAlongWalls(held_, s);
   timer.Lap(kStageForces);
 }
 

@@ -69,7 +69,8 @@ class Solver {
   const Profile& profile() const { return profile_; }
   StepLimits limits() const { return limits_; }
   double last_dt() const { return last_dt_; }
-  // The contact lines of the last evaluation on walls with a hysteresis window (none without).
+  // The contact lines of the last evaluation: on every wall under the contact-line force, else
+  // on walls with a hysteresis window (none without).
   const std::vector<ContactLine>& contact_lines() const { return contact_lines_; }
   // Main-phase particles within dx of Params::diagnostics_wall when this solver started (from
   // time 0 or a restart): what a drop's wall_fraction is measured against (diagnostics.h).
@@ -100,7 +101,7 @@ class Solver {
   PairList pairs_;
   WallReadings wall_readings_;
   std::vector<int> contact_scratch_, turned_scratch_;
-  std::vector<ContactLine> contact_lines_;  // of the last evaluation, on walls with a window
+  std::vector<ContactLine> contact_lines_;  // of the last evaluation (contact_lines())
   std::vector<Held> held_;                  // the particles pinned contact lines hold
   std::vector<MomentumSide> momentum_scratch_;
   std::vector<double> contact_r2_scratch_;

@@ -189,6 +189,16 @@ receding stop at 100 degrees, contact length, stress force (mm);hysteresis_reced
 pinned drop, contact drift, stress force (mm);hysteresis_pinned_stress hysteresis_pinned_fine_stress;5 2.5;contact_drift
 incline at 0.8 g*, contact drift, stress force (mm);incline_0.8_stress incline_0.8_fine_stress;5 2.5;contact_drift
 incline at 1.25 g*, contact drift, stress force (mm);incline_1.25_stress incline_1.25_fine_stress;5 2.5;contact_drift
+30 degree drop, contact length, contact-line force (mm);wetting_30_force wetting_30_fine_force;5 2.5;contact_length
+30 degree drop, angle, contact-line force (deg);wetting_30_force wetting_30_fine_force;5 2.5;angle_left
+60 degree drop, contact length, contact-line force (mm);wetting_60_force wetting_60_fine_force;5 2.5;contact_length
+60 degree drop, angle, contact-line force (deg);wetting_60_force wetting_60_fine_force;5 2.5;angle_left
+90 degree drop, contact length, contact-line force (mm);wetting_90_force wetting_90_fine_force;5 2.5;contact_length
+90 degree drop, angle, contact-line force (deg);wetting_90_force wetting_90_fine_force;5 2.5;angle_left
+120 degree drop, contact length, contact-line force (mm);wetting_120_force wetting_120_fine_force;5 2.5;contact_length
+120 degree drop, angle, contact-line force (deg);wetting_120_force wetting_120_fine_force;5 2.5;angle_left
+150 degree drop, contact length, contact-line force (mm);wetting_150_force wetting_150_fine_force;5 2.5;contact_length
+150 degree drop, angle, contact-line force (deg);wetting_150_force wetting_150_fine_force;5 2.5;angle_left
 GROUPS
 } | replace README.md convergence
 # The undamped drops' contact length against interFoam's (../shared/reference/vof, README there).

@@ -30,12 +30,13 @@ droplab_test(engine_unit_tests engine/kernel_test.cpp engine/cspm_test.cpp engin
   engine/wall_colour_test.cpp engine/output_times_test.cpp engine/reference_test.cpp
   engine/time_step_test.cpp engine/artificial_stress_test.cpp
   engine/oscillation_test.cpp engine/surface_force_test.cpp engine/drop_mode_test.cpp
-  engine/sessile_drop_test.cpp engine/gravity_test.cpp
+  engine/sessile_drop_test.cpp engine/gravity_test.cpp engine/contact_line_force_test.cpp
   LIBS droplab_case droplab_engine)
 droplab_test(engine_interface_tests engine/curvature_test.cpp engine/still_fluid_test.cpp
   LIBS droplab_case droplab_engine)
 droplab_test(engine_case_tests engine/tank_test.cpp engine/wetting_test.cpp engine/shear_test.cpp
   engine/free_drop_test.cpp engine/hysteresis_test.cpp engine/body_force_test.cpp
+  engine/contact_line_force_case_test.cpp
   LIBS droplab_case droplab_engine)
 droplab_test(case_tests case/case_file_test.cpp case/state_file_test.cpp case/run_test.cpp
   case/run_driver_test.cpp case/sweep_plan_test.cpp

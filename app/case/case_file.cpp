@@ -317,6 +317,10 @@ void CheckTogether(const std::string& file, const toml::table& root, Params& p) 
     Fail(file, At(root, "gravity.ramp_end"), "gravity.ramp_end",
          "expected a time at or after gravity.ramp_start (" + ShowNumber(p.gravity_ramp_start) +
              " s)");
+  if (p.line_friction > 0 && p.contact_model != ContactModel::kForce)
+    Fail(file, At(root, "surface.line_friction"), "surface.line_friction",
+         "acts on contact lines moved by forces only: set surface.contact_model = \"force\" "
+         "too");
   if (p.gravity_form == GravityForm::kBuoyancy)
     for (int s = 0; s < 4; ++s)
       if (p.SideOpen(s))

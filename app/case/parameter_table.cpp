@@ -225,6 +225,18 @@ std::vector<Key> MakeKeys() {
       "the surface force: \"csf\" sigma kappa grad(cbar) with the CSPM curvature (the paper), "
       "\"stress\" the divergence of the surface stress, pairwise (README, Convergence)",
       [](Case& c, int) -> SurfaceForceKind& { return c.params.surface_force; }));
+  add(ChoiceKey<ContactModel>(
+      "surface.contact_model", N::kOptional, {"angle", "force"},
+      "how contact lines meet the walls: \"angle\" imposes the contact angle on the normals and "
+      "the wall colour, a window pinning lines (the paper); \"force\" moves them by the "
+      "unbalanced Young force, surface.line_friction and a static friction within the window "
+      "(README, Contact lines)",
+      [](Case& c, int) -> ContactModel& { return c.params.contact_model; }));
+  add(NumberKey("surface.line_friction", "Pa s", N::kOptional, AtLeast(0),
+                "contact-line friction zeta: a line moving at U along the wall feels -zeta U per "
+                "unit length, so where it dominates U = sigma (cos theta_s - cos theta_d) / zeta "
+                "(surface.contact_model = \"force\" only)",
+                [](Case& c, int) -> double& { return c.params.line_friction; }));
   add(PhaseKey("surface.main_phase",
                "the phase with colour 1; contact angles are measured through it",
                [](Case& c, int) -> int& { return c.params.main_phase; }));

@@ -1,6 +1,11 @@
 #include "app/case/validation_runs.h"
 
+#include <cstdio>
 #include <stdexcept>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include "app/case/run_case.h"
 
@@ -303,6 +308,50 @@ const std::vector<ValidationRun>& ValidationRuns() {
       stress.why += "; the surface stress force";
       if (!stress.restart_from.empty()) stress.restart_from += "_stress";
       r.push_back(stress);
+    }
+    // The contact-line force (surface.contact_model = "force", README "Contact lines") beside
+    // the angle model's rows: the drops at both resolutions, the tanks, hysteresis (the window
+    // as a static friction) and the any-wall drops, each restarted from its own model's start.
+    for (const char* name :
+         {"wetting_30", "wetting_60", "wetting_90", "wetting_120", "wetting_150", "wetting_30_fine",
+          "wetting_60_fine", "wetting_90_fine", "wetting_120_fine", "wetting_150_fine", "tank_30",
+          "tank_60", "tank_120", "hysteresis_advancing", "hysteresis_receding", "hysteresis_pinned",
+          "hysteresis_static_50", "wetting_60_ceiling", "wetting_60_left_wall"}) {
+      ValidationRun force = FindIn(r, name);
+      force.name += "_force";
+      force.overrides.push_back("surface.contact_model=force");
+      force.why += "; contact lines moved by forces";
+      if (!force.restart_from.empty()) force.restart_from += "_force";
+      r.push_back(force);
+    }
+    // 2D Furmidge with the window as a static friction: at 0.9 and 1.1 times g* for two windows,
+    // [40, 70] (g* = 1.0558e4 m/s^2 for the 448 oil particles, as for incline_0.8) and [50, 80]
+    // around a static 65 (g* = sigma (cos 50 - cos 80) / (|drho| A) = 1.1683e4 m/s^2), from the
+    // force model's settled 60 degree drop, 2 ms with no drag (the drag of 1e4 / s the angle
+    // model's rows keep slows the drop's deformation to a creep that outlasts them), the drift
+    // over the last 0.5 ms.
+    for (const auto& [window, g_star, extra] :
+         {std::tuple{std::string("40_70"), 1.0558e4, std::vector<std::string>{}},
+          std::tuple{
+              std::string("50_80"), 1.1683e4,
+              std::vector<std::string>{"surface.contact_angle=65", "surface.advancing_angle=80",
+                                       "surface.receding_angle=50"}}}) {
+      for (const auto& [ratio, factor] : {std::pair{"0.9", 0.9}, std::pair{"1.1", 1.1}}) {
+        char g[32];
+        std::snprintf(g, sizeof g, "%.0f", factor * g_star);
+        std::vector<std::string> overrides = {
+            std::string("gravity.x=") + g, "time.end=2.6e-3", "damping.until=0.6e-3",
+            "diagnostics.equilibrium_fraction=0.25", "surface.contact_model=force"};
+        overrides.insert(overrides.end(), extra.begin(), extra.end());
+        r.push_back({"incline_" + window + "_" + ratio + "_force",
+                     "incline",
+                     overrides,
+                     {"contact_drift"},
+                     std::string("from wetting_60_force, window [") + window.substr(0, 2) + ", " +
+                         window.substr(3) + "] deg, gravity.x = " + g + " m/s^2 (" + ratio +
+                         " g*) along the floor, 2 ms undamped; contact lines moved by forces",
+                     "wetting_60_force"});
+      }
     }
     return r;
   }();
