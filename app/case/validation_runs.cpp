@@ -311,12 +311,29 @@ const std::vector<ValidationRun>& ValidationRuns() {
     }
     // The contact-line force (surface.contact_model = "force", README "Contact lines") beside
     // the angle model's rows: the drops at both resolutions, the tanks, hysteresis (the window
-    // as a static friction) and the any-wall drops, each restarted from its own model's start.
-    for (const char* name :
-         {"wetting_30", "wetting_60", "wetting_90", "wetting_120", "wetting_150", "wetting_30_fine",
-          "wetting_60_fine", "wetting_90_fine", "wetting_120_fine", "wetting_150_fine", "tank_30",
-          "tank_60", "tank_120", "hysteresis_advancing", "hysteresis_receding", "hysteresis_pinned",
-          "hysteresis_static_50", "wetting_60_ceiling", "wetting_60_left_wall"}) {
+    // as a static friction), the any-wall drops and the drop pressed by a body force, each
+    // restarted from its own model's start.
+    for (const char* name : {"wetting_30",
+                             "wetting_60",
+                             "wetting_90",
+                             "wetting_120",
+                             "wetting_150",
+                             "wetting_30_fine",
+                             "wetting_60_fine",
+                             "wetting_90_fine",
+                             "wetting_120_fine",
+                             "wetting_150_fine",
+                             "tank_30",
+                             "tank_60",
+                             "tank_120",
+                             "hysteresis_advancing",
+                             "hysteresis_receding",
+                             "hysteresis_pinned",
+                             "hysteresis_static_50",
+                             "wetting_60_ceiling",
+                             "wetting_60_left_wall",
+                             "wetting_60_bond_0.5",
+                             "wetting_60_bond_2"}) {
       ValidationRun force = FindIn(r, name);
       force.name += "_force";
       force.overrides.push_back("surface.contact_model=force");
