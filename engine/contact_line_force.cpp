@@ -79,6 +79,10 @@ std::vector<ContactLine> FindForcedContactLines(const Params& p, const std::vect
   std::array<bool, 4> walls{};
   for (int side = 0; side < 4; ++side) walls[side] = p.walls[side].present;
   std::vector<ContactLine> lines = FindContactLinesOn(p, contact, s, walls);
+  // Only where the interface meets the wall: particles with a reliable normal but no 0.5 level
+  // among them (the colour's small ripple in a box's corner) are no line, and a Young force on
+  // them (0.02 N/m on the tank's lid, a spurious 114 degrees) drove one into the wall.
+  std::erase_if(lines, [](const ContactLine& l) { return !(l.cbar_lo < 0.5 && l.cbar_hi > 0.5); });
   for (ContactLine& line : lines) line.imposed_deg = line.measured_deg;
   SetWallAnglesNearLines(p, lines, walls, s);
   return lines;

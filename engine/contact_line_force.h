@@ -3,7 +3,8 @@
 // Nieken (J. Comput. Phys. 310, 2016): the contact angle is not imposed but is where the force
 // on the line vanishes. README, "Contact lines", gives the equations and the measured checks.
 // Every step, on every wall:
-// 1. The lines and their dynamic angles theta_d (contact_lines.h). The wall particles within 3h
+// 1. The lines and their dynamic angles theta_d (contact_lines.h), those whose particles hold
+//    the interface's 0.5 level. The wall particles within 3h
 //    of a line continue the interface at theta_d (wall_adhesion.h), so that the wall's colour
 //    neither pushes nor pulls the line; no normal is turned.
 // 2. Young's balance at the line: the solid's interfaces pull it along the wall with

@@ -95,8 +95,13 @@ std::vector<ContactLine> FindContactLinesOn(const Params& p, const std::vector<i
   for (size_t l = 0; l < lines.size(); ++l) {
     ContactLine& line = lines[l];
     Vec2 n = Vec2::Zero();
-    for (size_t k = members[l].first; k < members[l].second; ++k)
-      n += s.normal[std::get<2>(on_wall[k])];
+    line.cbar_lo = line.cbar_hi = s.cbar[std::get<2>(on_wall[members[l].first])];
+    for (size_t k = members[l].first; k < members[l].second; ++k) {
+      const int i = std::get<2>(on_wall[k]);
+      n += s.normal[i];
+      line.cbar_lo = std::min(line.cbar_lo, s.cbar[i]);
+      line.cbar_hi = std::max(line.cbar_hi, s.cbar[i]);
+    }
     const Vec2& nw = s.wall_normal[contact[std::get<2>(on_wall[members[l].first])] - nf];
     const double cos_m = n.norm() > 0 ? std::clamp(n.normalized().dot(nw), -1.0, 1.0) : 0.0;
     const double arc = ArcAngle(p, s, line.side, 0.5 * (line.lo + line.hi), n.normalized(), nw);

@@ -26,6 +26,9 @@ struct ContactLine {
   double measured_deg = 0;
   double imposed_deg = 0;  // the angle the wall particles near it continue the interface at
   bool pinned = false;     // hysteresis model: its angle lies in the window
+  // The smallest and largest smoothed colour of its particles: a line has the interface's 0.5
+  // level between them.
+  double cbar_lo = 0, cbar_hi = 0;
   // The unit sum of its particles' computed normals (into the main phase).
   Vec2 normal = Vec2::Zero();
   // Along the wall, normal to the line, the way the main phase advances (unit; zero where the

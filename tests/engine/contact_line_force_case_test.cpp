@@ -55,8 +55,8 @@ std::vector<double> LateMoves(const std::string& name) {
 }
 
 // The bounds: at 0.9 g* neither contact point moves half a spacing over the last 0.5 ms;
-// at 1.1 g* both move more than half a spacing (measured 2026-12-21: 0.11 and 0.02 um at 0.9 g*,
-// 6.3 and 7.7 um at 1.1 g*).
+// at 1.1 g* both move more than half a spacing (measured 2026-12-21: 0.17 and 0.13 um at 0.9 g*,
+// 6.2 and 7.9 um at 1.1 g*).
 TEST(ContactLineForceRuns, TheWindowHoldsBelowTheFurmidgeLoadAndNotAbove) {
   for (const double moved : LateMoves("incline_40_70_0.9_force")) EXPECT_LT(moved, 0.5 * kDx);
   const std::vector<double> above = LateMoves("incline_40_70_1.1_force");
