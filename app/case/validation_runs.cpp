@@ -29,6 +29,15 @@ const std::vector<ValidationRun>& ValidationRuns() {
       run.why += "; twice the paper's resolution";
       return run;
     };
+    // A run with one more override, named with `suffix`, restarted from its start's own variant.
+    const auto variant = [](ValidationRun run, const std::string& suffix,
+                            const std::string& override_, const std::string& what) {
+      run.name += suffix;
+      run.overrides.push_back(override_);
+      run.why += "; " + what;
+      if (!run.restart_from.empty()) run.restart_from += suffix;
+      return run;
+    };
     // The drag: at 150 / s the 30 degree meniscus overshoots to +10 % at 30 ms, comes within
     // four spacings of the lid and is pulled up to it; at 250 / s it comes up from below.
     for (int a : {30, 60, 120}) {
@@ -302,12 +311,8 @@ const std::vector<ValidationRun>& ValidationRuns() {
                              "wetting_60_left_wall",
                              "wetting_60_ceiling_fine",
                              "wetting_60_left_wall_fine"}) {
-      ValidationRun stress = FindIn(r, name);
-      stress.name += "_stress";
-      stress.overrides.push_back("surface.force=stress");
-      stress.why += "; the surface stress force";
-      if (!stress.restart_from.empty()) stress.restart_from += "_stress";
-      r.push_back(stress);
+      r.push_back(
+          variant(FindIn(r, name), "_stress", "surface.force=stress", "the surface stress force"));
     }
     // The contact-line force (surface.contact_model = "force", README "Contact lines") beside
     // the angle model's rows: the drops at both resolutions, the tanks, hysteresis (the window
@@ -334,12 +339,8 @@ const std::vector<ValidationRun>& ValidationRuns() {
                              "wetting_60_left_wall",
                              "wetting_60_bond_0.5",
                              "wetting_60_bond_2"}) {
-      ValidationRun force = FindIn(r, name);
-      force.name += "_force";
-      force.overrides.push_back("surface.contact_model=force");
-      force.why += "; contact lines moved by forces";
-      if (!force.restart_from.empty()) force.restart_from += "_force";
-      r.push_back(force);
+      r.push_back(variant(FindIn(r, name), "_force", "surface.contact_model=force",
+                          "contact lines moved by forces"));
     }
     // 2D Furmidge with the window as a static friction: at 0.9 and 1.1 times g* for two windows,
     // [40, 70] (g* = 1.0558e4 m/s^2 for the 448 oil particles, as for incline_0.8) and [50, 80]
