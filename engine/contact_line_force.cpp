@@ -12,6 +12,9 @@ namespace droplab {
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
+// |nhat . t| (the sine of the angle the interface meets the wall at) below which a line's
+// speed is its particles' mean velocity: within 6 degrees of the wall.
+constexpr double kLeastSlope = 0.1;
 
 struct Member {
   int particle;
@@ -104,11 +107,32 @@ void ApplyContactLineForce(const Params& p, const CubicSpline2D& kernel, double 
     if (t.isZero()) continue;
     const std::vector<Member> members = LineMembers(p, kernel, line, s);
     if (members.empty()) continue;
-    double speed = 0, accel = 0, inv_mass = 0;
+    // The contact point's speed along t: the interface moves with the fluid's velocity normal
+    // to it, so the point where it meets the wall moves at (u . nhat) / (nhat . t). The line's
+    // particles themselves run faster (the interface rolls down onto the wall), and a friction
+    // on their speed brakes the line harder than -zeta U. Weighted means over the members;
+    // `mobility` is how that speed answers a force spread over them by their weights.
+    double normal_speed = 0, normal_accel = 0, slope = 0, mobility = 0;
     for (const auto& [i, w] : members) {
-      speed += w * s.vel[i].dot(t);
-      accel += w * s.accel[i].dot(t);
-      inv_mass += w * w / s.mass[i];
+      const Vec2 nhat = s.normal[i].normalized();
+      normal_speed += w * s.vel[i].dot(nhat);
+      normal_accel += w * s.accel[i].dot(nhat);
+      slope += w * nhat.dot(t);
+      mobility += w * w / s.mass[i] * nhat.dot(t);
+    }
+    double speed = 0, accel = 0, inv_mass = 0;
+    if (std::abs(slope) >= kLeastSlope) {
+      speed = normal_speed / slope;
+      accel = normal_accel / slope;
+      inv_mass = mobility / slope;
+    } else {
+      // An interface nearly along the wall: the ratio is ill-posed, the particles' own mean
+      // velocity is the speed.
+      for (const auto& [i, w] : members) {
+        speed += w * s.vel[i].dot(t);
+        accel += w * s.accel[i].dot(t);
+        inv_mass += w * w / s.mass[i];
+      }
     }
     // The wall's force on the line, bounded by the window: sigma cos(theta_bound) less what the
     // interface already pulls with (where the cut finds no interface, sigma cos(theta_d)).

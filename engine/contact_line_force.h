@@ -31,9 +31,11 @@
 //    holds at most sigma (cos theta_R - cos theta_A) per unit length, the 2D Furmidge threshold.
 // 4. The force is spread over the fluid particles of both phases within 2h of the wall along
 //    the line, by the interface's delta function: weights V_i |n_i| W(d_i), d_i the distance to
-//    the wall surface, summed to 1. U is the same weighted mean of their velocities along t, and
-//    the line's inertia 1 / sum(w_i^2 / m_i). The friction is taken at the step's end velocity
-//    (implicitly), so it is stable for any zeta.
+//    the wall surface, summed to 1. U is the contact point's speed: the interface moves with
+//    the fluid's velocity normal to it, so U = sum(w_i u_i . nhat_i) / sum(w_i nhat_i . t)
+//    (the particles' own mean velocity along t is about twice that under a spreading drop:
+//    they run along the interface down onto the wall, which does not move the line). The
+//    friction is taken at the step's end speed (implicitly), so it is stable for any zeta.
 #include <vector>
 
 #include "contact_lines.h"

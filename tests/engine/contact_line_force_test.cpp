@@ -1,7 +1,7 @@
 // The contact-line force's law (engine/contact_line_force.h) on a line laid out by hand: the
 // unbalanced Young force sigma (cos theta_s - cos theta_d) with a closed window, the line
-// friction taken at the step's end velocity, and the window as a static friction that holds a
-// line up to its cap and gives exactly the cap beyond it.
+// friction taken at the step's end speed of the contact point, and the window as a static
+// friction that holds a line up to its cap and gives exactly the cap beyond it.
 #include "engine/contact_line_force.h"
 
 #include <gtest/gtest.h>
@@ -105,6 +105,27 @@ TEST(ContactLineForce, LineFrictionIsTakenAtTheStepsEndSpeed) {
     EXPECT_GT(end, 0) << zeta;
     EXPECT_LT(end, 0.1) << zeta;
     EXPECT_NEAR(end, 0.1 / (1 + 0.5 * dt * zeta * inv_mass), 1e-12) << zeta;
+  }
+}
+
+// The line's speed is its contact point's: particles running along the interface (down onto
+// the wall, as they do under a spreading drop) do not move the point where it meets the wall;
+// the interface carried along the wall does. Normals at 60 degrees to the wall.
+TEST(ContactLineForce, TheLineSpeedIsTheSpeedOfItsContactPoint) {
+  const double theta = 60 * kDeg;
+  const Vec2 n(std::sin(theta), std::cos(theta));  // into the main phase, to the right
+  const Vec2 along_interface(-n.y(), n.x());
+  for (const auto& [velocity, expected] :
+       {std::pair{Vec2(0.3 * along_interface), 0.0}, std::pair{Vec2(-0.1, 0), 0.1},
+        std::pair{Vec2(Vec2(-0.1, 0) + 0.3 * along_interface), 0.1}}) {
+    Line l = MakeLine(70, 70);
+    for (int i = 0; i < 6; ++i) {
+      l.s.normal[i] = l.s.normal[i].norm() * n;
+      l.s.vel[i] = velocity;
+    }
+    std::vector<ContactLine> lines = {l.line};
+    ApplyContactLineForce(l.p, CubicSpline2D(l.p.h()), 1e-7, lines, l.s);
+    EXPECT_NEAR(lines[0].speed, expected, 1e-12) << velocity.transpose();
   }
 }
 
