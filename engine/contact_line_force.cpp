@@ -110,10 +110,15 @@ void ApplyContactLineForce(const Params& p, const CubicSpline2D& kernel, double 
     // The contact point's speed along t: the interface moves with the fluid's velocity normal
     // to it, so the point where it meets the wall moves at (u . nhat) / (nhat . t). The line's
     // particles themselves run faster (the interface rolls down onto the wall), and a friction
-    // on their speed brakes the line harder than -zeta U. Weighted means over the members;
-    // `mobility` is how that speed answers a force spread over them by their weights.
-    double normal_speed = 0, normal_accel = 0, slope = 0, mobility = 0;
+    // on their speed brakes the line harder than -zeta U. Weighted means over the members on the
+    // interface's level (|cbar - 0.5| <= 0.25): beside it, the flow the surface force drives in
+    // the corner crosses the members' normals at 4 to 8 mm/s at rest, which held a drop 3
+    // degrees short of its angle. `mobility` is how the speed answers a force spread over all
+    // the members by their weights.
+    double normal_speed = 0, normal_accel = 0, slope = 0, mobility = 0, on_level = 0;
     for (const auto& [i, w] : members) {
+      if (std::abs(s.cbar[i] - 0.5) > 0.25) continue;
+      on_level += w;
       const Vec2 nhat = s.normal[i].normalized();
       normal_speed += w * s.vel[i].dot(nhat);
       normal_accel += w * s.accel[i].dot(nhat);
@@ -121,7 +126,7 @@ void ApplyContactLineForce(const Params& p, const CubicSpline2D& kernel, double 
       mobility += w * w / s.mass[i] * nhat.dot(t);
     }
     double speed = 0, accel = 0, inv_mass = 0;
-    if (std::abs(slope) >= kLeastSlope) {
+    if (on_level > 0 && std::abs(slope) >= kLeastSlope * on_level) {
       speed = normal_speed / slope;
       accel = normal_accel / slope;
       inv_mass = mobility / slope;

@@ -33,9 +33,10 @@
 //    the line, by the interface's delta function: weights V_i |n_i| W(d_i), d_i the distance to
 //    the wall surface, summed to 1. U is the contact point's speed: the interface moves with
 //    the fluid's velocity normal to it, so U = sum(w_i u_i . nhat_i) / sum(w_i nhat_i . t)
-//    (the particles' own mean velocity along t is about twice that under a spreading drop:
-//    they run along the interface down onto the wall, which does not move the line). The
-//    friction is taken at the step's end speed (implicitly), so it is stable for any zeta.
+//    over the members on the interface's level (the particles' own mean velocity along t is
+//    about twice that under a spreading drop: they run along the interface down onto the
+//    wall, which does not move the line). The friction is taken at the step's end speed
+//    (implicitly), so it is stable for any zeta.
 #include <vector>
 
 #include "contact_lines.h"

@@ -271,6 +271,7 @@ DiagnosticUnit UnitOf(const std::string& name) {
   if (name.rfind("angle", 0) == 0 || name.rfind("line_angle", 0) == 0) return {"deg", 1.0};
   if (name.rfind("line_speed", 0) == 0) return {"m/s", 1.0};
   if (name == "pressure_jump") return {"Pa", 1.0};
+  if (name == "law_deviation") return {"%", 100.0};
   if (name == "deformation" || name == "max_density_error" || name == "wall_fraction")
     return {"", 1.0};
   if (name == "mean_speed" || name == "max_speed" || name == "contact_speed") return {"m/s", 1.0};

@@ -29,6 +29,12 @@ double PressingCurvature(const Params& p) {
   return (p.phases[p.main_phase].rest_density - around) * towards_wall / p.sigma;
 }
 
+bool FollowsSpreadingLaw(const Params& p) {
+  return p.diagnostics == DiagnosticsKind::kDrop && p.contact_model == ContactModel::kForce &&
+         p.line_friction > 0 && !p.walls[p.diagnostics_wall].HasWindow() &&
+         PressingCurvature(p) == 0;
+}
+
 Diagnostics ReferenceAnswers(const Params& p, int n_main) {
   constexpr double kPi = std::numbers::pi;
   Diagnostics d;
@@ -67,6 +73,10 @@ Diagnostics ReferenceAnswers(const Params& p, int n_main) {
     // A drop on a wall with a hysteresis window is there to stay put (contact_hysteresis.h).
     if (p.walls[p.diagnostics_wall].HasWindow()) {
       d.names.push_back("contact_drift");
+      d.values.push_back(0.0);
+    }
+    if (FollowsSpreadingLaw(p)) {
+      d.names.push_back("law_deviation");
       d.values.push_back(0.0);
     }
   }

@@ -6,7 +6,8 @@
 // sign(cos theta) R (1 - sin theta).
 // Drop on the wall Params::diagnostics_wall with area A = N_main dx^2: A = R^2 (theta - sin theta
 // cos theta), contact_length = 2 R sin theta, height = R (1 - cos theta), both angles theta (theta:
-// the wall's static angle); with a hysteresis window on that wall, contact_drift 0. With a body
+// the wall's static angle); with a hysteresis window on that wall, contact_drift 0; spread by
+// line friction alone (FollowsSpreadingLaw), law_deviation 0 (spreading_law.h). With a body
 // force across that wall the drop is the Young-Laplace shape of sessile_drop.h instead (contact
 // length and height only). Free drop of
 // area A = N_main dx^2 = pi R^2: pressure_jump = sigma / R (2D Laplace), deformation 0 and every
@@ -27,6 +28,10 @@ bool StartsAsEllipse(const Params& params);
 // b = (rho_main - rho_around) g_w / sigma of sessile_drop.h for the diagnostics wall, g_w the
 // body force's component towards it (the other phase around the drop); 0 without one.
 double PressingCurvature(const Params& params);
+
+// Whether the drop's spreading has Blake's law of spreading_law.h to follow: the contact-line
+// force model with line friction, no window and no body force across the wall.
+bool FollowsSpreadingLaw(const Params& params);
 
 // Names and values of the answers this case has (none for a case without diagnostics).
 Diagnostics ReferenceAnswers(const Params& params, int main_phase_particles);

@@ -31,6 +31,7 @@ droplab_test(engine_unit_tests engine/kernel_test.cpp engine/cspm_test.cpp engin
   engine/time_step_test.cpp engine/artificial_stress_test.cpp
   engine/oscillation_test.cpp engine/surface_force_test.cpp engine/drop_mode_test.cpp
   engine/sessile_drop_test.cpp engine/gravity_test.cpp engine/contact_line_force_test.cpp
+  engine/spreading_law_test.cpp
   LIBS droplab_case droplab_engine)
 droplab_test(engine_interface_tests engine/curvature_test.cpp engine/still_fluid_test.cpp
   LIBS droplab_case droplab_engine)

@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <numbers>
+#include <vector>
 
 #include "app/case/case_file.h"
 #include "app/case/outputs.h"
@@ -18,6 +20,7 @@
 #include "engine/oscillation.h"
 #include "engine/reference.h"
 #include "engine/solver.h"
+#include "engine/spreading_law.h"
 
 namespace droplab {
 namespace {
@@ -114,6 +117,22 @@ void FinishSummary(const RunDriver& driver, const Series& series, double t_start
     }
     summary.over_run.names.push_back("contact_drift");
     summary.over_run.values.push_back(drift);
+    const Params& p = driver.solver().params();
+    if (FollowsSpreadingLaw(p)) {
+      std::vector<double> length, left, right;
+      for (const Diagnostics& row : series.rows) {
+        length.push_back(row.Get("contact_length"));
+        left.push_back(row.Get("angle_left"));
+        right.push_back(row.Get("angle_right"));
+      }
+      int n_main = 0;
+      for (const auto& [name, n] : summary.particles)
+        if (name == p.phases[p.main_phase].name) n_main = n;
+      const double theta_s = p.walls[p.diagnostics_wall].contact_angle_deg * std::numbers::pi / 180;
+      summary.over_run.names.push_back("law_deviation");
+      summary.over_run.values.push_back(DeviationFromSpreadingLaw(
+          n_main * p.dx * p.dx, p.sigma, theta_s, p.line_friction, series.t, length, left, right));
+    }
   }
 }
 

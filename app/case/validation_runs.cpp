@@ -371,6 +371,20 @@ const std::vector<ValidationRun>& ValidationRuns() {
                      "wetting_60_force"});
       }
     }
+    // Line friction: the undamped 60 degree drop spreading with zeta = 0.3 Pa s, ten times the
+    // wedge's viscous friction, against Blake's law for a cap (engine/spreading_law.h), 2 ms, at
+    // the paper's resolution and at half its dx.
+    r.push_back(
+        {"wetting_60_friction_force",
+         "wetting",
+         {"surface.contact_angle=60", "surface.contact_model=force", "surface.line_friction=0.3",
+          "time.end=2e-3", "diagnostics.equilibrium_fraction=0.25"},
+         {"law_deviation", "contact_length", "angle_left", "angle_right"},
+         "the 60 degree drop with line friction 0.3 Pa s, undamped, 2 ms: Blake's law; "
+         "contact lines moved by forces"});
+    ValidationRun fine = at_twice_resolution(FindIn(r, "wetting_60_friction_force"), "2.5e-6");
+    fine.name = "wetting_60_friction_fine_force";  // as the other force rows at that resolution
+    r.push_back(fine);
     return r;
   }();
   return runs;

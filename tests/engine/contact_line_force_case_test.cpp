@@ -1,7 +1,8 @@
 // Contact lines moved by forces (surface.contact_model = "force", engine/contact_line_force.h)
 // in the validation runs that set them up (app/case/validation_runs.cpp): the paper's drop settles
-// at its static angle on 1 and 2 threads alike, and on the incline the window holds the drop at
-// 0.9 times the 2D Furmidge load and lets both of its lines slide at 1.1 times.
+// at its static angle on 1 and 2 threads alike, on the incline the window holds the drop at
+// 0.9 times the 2D Furmidge load and lets both of its lines slide at 1.1 times, and with line
+// friction the drop spreads at Blake's law.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -62,6 +63,18 @@ TEST(ContactLineForceRuns, TheWindowHoldsBelowTheFurmidgeLoadAndNotAbove) {
   const std::vector<double> above = LateMoves("incline_40_70_1.1_force");
   ASSERT_EQ(above.size(), 2u);
   for (const double moved : above) EXPECT_GT(moved, 0.5 * kDx);
+}
+
+// The undamped drop with zeta = 0.3 Pa s against Blake's law for its cap (engine/spreading_law.h):
+// measured 2026-12-21, the largest deviation 3.21 % (README, Contact lines); tolerance that
+// plus kLengthMargin.
+TEST(ContactLineForceRuns, LineFrictionSpreadsTheDropAtBlakesLaw) {
+  const ValidationRun& run = FindValidationRun("wetting_60_friction_force");
+  RunSummary s;
+  ASSERT_EQ(RunValidation(run, test::CasesDir(), test::TempOut(run.name), 0, s), 0) << s.message;
+  const double deviation = Measured(s, "law_deviation");
+  ::testing::Test::RecordProperty("law_deviation", std::to_string(deviation));
+  EXPECT_LE(deviation, 0.0321 + test::kLengthMargin);
 }
 
 }  // namespace
