@@ -221,9 +221,10 @@ std::vector<Vec2> InterfacePoints(const Solver& solver, const Vec2& lo, const Ve
 
 namespace {
 
-// The dynamic angle and speed of the left and right contact lines under the contact-line force
-// (contact_line_force.h), as the solver's last evaluation found them: a drop's outermost lines
-// on its wall, a meniscus's lines on the left and the right wall. NaN where there is none.
+// The dynamic angle, speed and wall force of the left and right contact lines under the
+// contact-line force (contact_line_force.h), as the solver's last evaluation found them: a
+// drop's outermost lines on its wall, a meniscus's lines on the left and the right wall. NaN
+// where there is none.
 std::vector<double> LineReadings(const Solver& solver) {
   const Params& p = solver.params();
   const ContactLine* left = nullptr;
@@ -244,7 +245,8 @@ std::vector<double> LineReadings(const Solver& solver) {
   if (left == right && p.diagnostics == DiagnosticsKind::kDrop) right = nullptr;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   return {left ? left->measured_deg : nan, right ? right->measured_deg : nan,
-          left ? left->speed : nan, right ? right->speed : nan};
+          left ? left->speed : nan,        right ? right->speed : nan,
+          left ? left->force : nan,        right ? right->force : nan};
 }
 
 }  // namespace
@@ -260,8 +262,8 @@ std::vector<std::string> DiagnosticNames(const Params& p) {
     names = {"pressure_jump", "deformation", "centroid_x", "centroid_y", "mean_speed"};
   if (p.contact_model == ContactModel::kForce &&
       (p.diagnostics == DiagnosticsKind::kDrop || p.diagnostics == DiagnosticsKind::kMeniscus))
-    for (const char* n :
-         {"line_angle_left", "line_angle_right", "line_speed_left", "line_speed_right"})
+    for (const char* n : {"line_angle_left", "line_angle_right", "line_speed_left",
+                          "line_speed_right", "line_force_left", "line_force_right"})
       names.push_back(n);
   for (const char* n : {"kinetic_energy", "max_speed", "max_density_error"}) names.push_back(n);
   return names;
@@ -270,6 +272,7 @@ std::vector<std::string> DiagnosticNames(const Params& p) {
 DiagnosticUnit UnitOf(const std::string& name) {
   if (name.rfind("angle", 0) == 0 || name.rfind("line_angle", 0) == 0) return {"deg", 1.0};
   if (name.rfind("line_speed", 0) == 0) return {"m/s", 1.0};
+  if (name.rfind("line_force", 0) == 0) return {"N/m", 1.0};
   if (name == "pressure_jump") return {"Pa", 1.0};
   if (name == "law_deviation") return {"%", 100.0};
   if (name == "deformation" || name == "max_density_error" || name == "wall_fraction")

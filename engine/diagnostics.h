@@ -25,8 +25,9 @@
 //   (with max_speed, the spurious currents).
 // Under the contact-line force (Params::contact_model = kForce), drops and menisci add
 //   line_angle_left, line_angle_right, the dynamic angle of each contact line as the force reads
-//   it (contact_lines.h), and line_speed_left, line_speed_right, its speed along the wall
-//   (positive advancing; contact_line_force.h).
+//   it (contact_lines.h), line_speed_left, line_speed_right, its speed along the wall
+//   (positive advancing; contact_line_force.h), and line_force_left, line_force_right, the
+//   force per unit length the wall puts on it along the wall (N/m, positive advancing).
 // Every case: kinetic_energy (J per metre of depth), max_speed, max_density_error.
 // A quantity that cannot be measured (no interface crossing found) is NaN.
 #include <string>
