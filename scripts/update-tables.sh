@@ -98,7 +98,7 @@ else
     { print }
     END { flush() }' out/validate/rows.md out/validate/tables.md > out/validate/tables.md.new
   mv out/validate/tables.md.new out/validate/tables.md
-  echo "$(sed 's/, by `scripts.*//' out/validate/measured.txt); the rows of $rows on $(date -u +%Y-%m-%d); by \`scripts/update-tables.sh\`." > out/validate/measured.txt
+  echo "$(sed 's/[;,] by `scripts.*//' out/validate/measured.txt); the rows of $rows on $(date -u +%Y-%m-%d); by \`scripts/update-tables.sh\`." > out/validate/measured.txt
 fi
 {
   cat out/validate/measured.txt
