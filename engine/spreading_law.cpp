@@ -53,9 +53,8 @@ double DeviationFromSpreadingLaw(double area, double sigma, double theta_s, doub
                                  const std::vector<double>& angle_right) {
   constexpr double kCapBelowDeg = 150;
   size_t start = 0;
-  while (start < t.size() &&
-         !(angle_left[start] < kCapBelowDeg && angle_right[start] < kCapBelowDeg &&
-           length[start] > 0))
+  while (start < t.size() && !(angle_left[start] < kCapBelowDeg &&
+                               angle_right[start] < kCapBelowDeg && length[start] > 0))
     ++start;
   if (start == t.size()) return std::numeric_limits<double>::quiet_NaN();
   const std::vector<double> times(t.begin() + start, t.end());
