@@ -269,27 +269,20 @@ const std::vector<ValidationRun>& ValidationRuns() {
       paper.why += "; the paper's wall colour, turned depth and curvature";
       r.push_back(paper);
     }
+    // The five drops on the floor at both resolutions, which the two variants below both run.
+    std::vector<std::string> cap_drops;
+    for (const char* resolution : {"", "_fine"})
+      for (int a : {30, 60, 90, 120, 150})
+        cap_drops.push_back("wetting_" + std::to_string(a) + resolution);
     // The surface stress force (surface.force = "stress") beside the CSF rows: the free drops,
     // the drops, tanks, any-wall drops, hysteresis and incline at two resolutions, each
     // restarted from its own force's start (README, "Convergence").
-    for (const char* name : {"laplace_12",
-                             "laplace_12_half_dx",
-                             "oscillation_12",
-                             "oscillation_12_half_dx",
-                             "oscillation_12_e0.05",
-                             "currents_12",
-                             "currents_12_half_dx",
-                             "wetting_30",
-                             "wetting_60",
-                             "wetting_90",
-                             "wetting_120",
-                             "wetting_150",
-                             "wetting_30_fine",
-                             "wetting_60_fine",
-                             "wetting_90_fine",
-                             "wetting_120_fine",
-                             "wetting_150_fine",
-                             "tank_30",
+    std::vector<std::string> stressed = {"laplace_12",           "laplace_12_half_dx",
+                                         "oscillation_12",       "oscillation_12_half_dx",
+                                         "oscillation_12_e0.05", "currents_12",
+                                         "currents_12_half_dx"};
+    stressed.insert(stressed.end(), cap_drops.begin(), cap_drops.end());
+    for (const char* name : {"tank_30",
                              "tank_60",
                              "tank_120",
                              "tank_30_fine",
@@ -310,38 +303,24 @@ const std::vector<ValidationRun>& ValidationRuns() {
                              "wetting_60_ceiling",
                              "wetting_60_left_wall",
                              "wetting_60_ceiling_fine",
-                             "wetting_60_left_wall_fine"}) {
+                             "wetting_60_left_wall_fine"})
+      stressed.push_back(name);
+    for (const std::string& name : stressed)
       r.push_back(
           variant(FindIn(r, name), "_stress", "surface.force=stress", "the surface stress force"));
-    }
     // The contact-line force (surface.contact_model = "force", README "Contact lines") beside
     // the angle model's rows: the drops at both resolutions, the tanks, hysteresis (the window
     // as a static friction), the any-wall drops and the drop pressed by a body force, each
     // restarted from its own model's start.
-    for (const char* name : {"wetting_30",
-                             "wetting_60",
-                             "wetting_90",
-                             "wetting_120",
-                             "wetting_150",
-                             "wetting_30_fine",
-                             "wetting_60_fine",
-                             "wetting_90_fine",
-                             "wetting_120_fine",
-                             "wetting_150_fine",
-                             "tank_30",
-                             "tank_60",
-                             "tank_120",
-                             "hysteresis_advancing",
-                             "hysteresis_receding",
-                             "hysteresis_pinned",
-                             "hysteresis_static_50",
-                             "wetting_60_ceiling",
-                             "wetting_60_left_wall",
-                             "wetting_60_bond_0.5",
-                             "wetting_60_bond_2"}) {
+    std::vector<std::string> forced = cap_drops;
+    for (const char* name :
+         {"tank_30", "tank_60", "tank_120", "hysteresis_advancing", "hysteresis_receding",
+          "hysteresis_pinned", "hysteresis_static_50", "wetting_60_ceiling", "wetting_60_left_wall",
+          "wetting_60_bond_0.5", "wetting_60_bond_2"})
+      forced.push_back(name);
+    for (const std::string& name : forced)
       r.push_back(variant(FindIn(r, name), "_force", "surface.contact_model=force",
                           "contact lines moved by forces"));
-    }
     // 2D Furmidge with the window as a static friction: at 0.9 and 1.1 times g* for two windows,
     // [40, 70] (g* = 1.0558e4 m/s^2 for the 448 oil particles, as for incline_0.8) and [50, 80]
     // around a static 65 (g* = sigma (cos 50 - cos 80) / (|drho| A) = 1.1683e4 m/s^2), from the
