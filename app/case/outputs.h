@@ -48,6 +48,7 @@ struct RunSummary {
   long long steps = 0;
   double simulated_time = 0, wall_time = 0, particle_steps_per_second = 0;
   int threads = 0;
+  std::string simd;  // the instruction set of the solver's vector loops (engine/simd.h)
   double sound_speed = 0, dx = 0;
   double equilibrium_from = 0, equilibrium_to = 0;
   Diagnostics final_values, reference;

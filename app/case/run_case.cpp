@@ -19,6 +19,7 @@
 #include "engine/diagnostics.h"
 #include "engine/oscillation.h"
 #include "engine/reference.h"
+#include "engine/simd.h"
 #include "engine/solver.h"
 #include "engine/spreading_law.h"
 
@@ -66,6 +67,7 @@ RunSummary StartSummary(const Case& c, const Solver& solver) {
   summary.dx = p.dx;
   summary.sound_speed = p.sound_speed;
   summary.threads = omp_get_max_threads();
+  summary.simd = SimdPathName(ActiveSimdPath());
   int n_main = 0;
   for (size_t ph = 0; ph < p.phases.size(); ++ph) {
     int n = 0;
@@ -237,9 +239,9 @@ int RunCase(const RunOptions& opt, RunSummary* summary_out, Series* series_out) 
   }
   if (opt.profile) PrintProfile(summary);
   if (!opt.progress) return ExitCode(status);
-  std::fprintf(stderr, "%s: %lld steps in %.1f s (%.3g particle-steps/s on %d threads)%s\n",
+  std::fprintf(stderr, "%s: %lld steps in %.1f s (%.3g particle-steps/s on %d threads, %s)%s\n",
                run.c.name.c_str(), summary.steps, summary.wall_time,
-               summary.particle_steps_per_second, summary.threads,
+               summary.particle_steps_per_second, summary.threads, summary.simd.c_str(),
                status == RunStatus::kInterrupted ? ", interrupted" : "");
   std::printf("%s/series.csv\n%s/summary.json\n%s/state.csv\n", out.c_str(), out.c_str(),
               out.c_str());

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <sstream>
 #include <string>
@@ -20,6 +21,7 @@
 #include "app/cli/validate_command.h"
 #include "app/gui/gui.h"
 #include "app/interactive/session.h"
+#include "engine/simd.h"
 #include "render/view.h"
 
 namespace droplab {
@@ -389,6 +391,25 @@ int Main(int argc, char** argv) {
                  "what they do\n",
                  argv[1], commands.c_str());
     return 1;
+  }
+  if (const char* simd = std::getenv("DROPLAB_SIMD")) {
+    // The instruction set of the solver's vector loops (engine/simd.h): the results are the
+    // same bytes on each; the choice is there to measure and to check that they are.
+    const std::string v = simd;
+    if (v == "baseline") {
+      SetSimdPath(SimdPath::kBaseline);
+    } else if (v == "avx2") {
+      if (SetSimdPath(SimdPath::kAvx2) != SimdPath::kAvx2) {
+        std::fprintf(stderr, "droplab: DROPLAB_SIMD=avx2, but this CPU has no AVX2\n");
+        return 1;
+      }
+    } else if (!v.empty() && v != "auto") {
+      std::fprintf(stderr,
+                   "droplab: DROPLAB_SIMD: expected baseline, avx2 or auto (the widest this CPU "
+                   "has), got '%s'\n",
+                   simd);
+      return 1;
+    }
   }
   try {
     app.parse(argc, argv);

@@ -10,6 +10,7 @@
 
 #include "app/case/outputs.h"
 #include "app/case/run_case.h"
+#include "engine/simd.h"
 #include "engine/solver.h"
 #include "support/capture.h"
 #include "support/test_paths.h"
@@ -46,6 +47,25 @@ TEST(Run, OneAndTwoThreadsWriteTheSameBytes) {
   const std::string sa = Slurp(a / "series.csv");
   EXPECT_GT(std::count(sa.begin(), sa.end(), '\n'), 15);
   EXPECT_EQ(sa, Slurp(b / "series.csv"));
+  EXPECT_EQ(Slurp(a / "state.csv"), Slurp(b / "state.csv"));
+}
+
+// The solver's vector loops on the baseline x86-64 instructions and on AVX2 (engine/simd.h):
+// the same bytes, or results would depend on the machine.
+TEST(Run, EveryInstructionSetWritesTheSameBytes) {
+  if (!CpuHasAvx2()) GTEST_SKIP() << "this CPU has no AVX2: one path only";
+  const fs::path a = Fresh("baseline"), b = Fresh("avx2");
+  const std::vector<std::string> sets = {"time.end=30e-6", "time.output_interval=2e-6",
+                                         "surface.contact_model=force"};
+  const SimdPath was = ActiveSimdPath();
+  SetSimdPath(SimdPath::kBaseline);
+  ASSERT_EQ(RunWetting(a.string(), 2, sets), 0);
+  SetSimdPath(SimdPath::kAvx2);
+  ASSERT_EQ(RunWetting(b.string(), 2, sets), 0);
+  SetSimdPath(was);
+  EXPECT_NE(Slurp(a / "summary.json").find("\"simd\": \"baseline\""), std::string::npos);
+  EXPECT_NE(Slurp(b / "summary.json").find("\"simd\": \"avx2\""), std::string::npos);
+  EXPECT_EQ(Slurp(a / "series.csv"), Slurp(b / "series.csv"));
   EXPECT_EQ(Slurp(a / "state.csv"), Slurp(b / "state.csv"));
 }
 

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <vector>
 
+#include "engine/simd.h"
 #include "engine/vec.h"
 
 namespace droplab {
@@ -70,9 +71,10 @@ TEST(Kernel, DerivativeMatchesFiniteDifference) {
   EXPECT_EQ(k.dWdr(1.4), 0.0);
 }
 
-TEST(Kernel, FourAtATimeIsTheSameToTheBit) {
-  // The pair loop evaluates the kernel in fours (WAndGradFactors); the results must be those of
-  // WAndGradFactor exactly, or runs would change with the number of candidates per particle.
+TEST(Kernel, EveryInstructionSetGivesTheSameBits) {
+  // The pair loop evaluates the kernel several pairs at a time (WAndGradFactors), on the widest
+  // instruction set the CPU has (simd.h); the results must be those of WAndGradFactor exactly,
+  // or runs would change with the number of candidates per particle and from machine to machine.
   const CubicSpline2D k(0.7);
   std::vector<double> r2;
   for (double r = 0; r < 1.4; r += 0.0137) r2.push_back(r * r);
@@ -81,15 +83,28 @@ TEST(Kernel, FourAtATimeIsTheSameToTheBit) {
     r2.push_back(r * r);
   r2.push_back(std::nextafter(1.4 * 1.4, 0.0));
   r2.push_back(1.4 * 1.4 * (1 - 1e-16));
-  r2.push_back(0.3);  // 110 values: the last two take the one-at-a-time tail
-  std::vector<double> w(r2.size()), f(r2.size());
-  k.WAndGradFactors(static_cast<int>(r2.size()), r2.data(), w.data(), f.data());
-  for (size_t n = 0; n < r2.size(); ++n) {
-    double w1, f1;
-    k.WAndGradFactor(std::sqrt(r2[n]), w1, f1);
-    EXPECT_EQ(std::memcmp(&w[n], &w1, sizeof w1), 0) << "W at r^2 = " << r2[n];
-    EXPECT_EQ(std::memcmp(&f[n], &f1, sizeof f1), 0) << "f at r^2 = " << r2[n];
+  r2.push_back(0.3);
+  r2.push_back(1e-300);
+  const SimdPath was = ActiveSimdPath();
+  std::vector<SimdPath> paths = {SimdPath::kBaseline};
+  if (CpuHasAvx2()) paths.push_back(SimdPath::kAvx2);
+  for (SimdPath path : paths) {
+    ASSERT_EQ(SetSimdPath(path), path);
+    // Every length up to the whole list, so that each tail (one to three left over) is met.
+    for (size_t len : {r2.size(), r2.size() - 1, r2.size() - 2, r2.size() - 3, size_t{1}}) {
+      std::vector<double> w(len), f(len);
+      k.WAndGradFactors(static_cast<int>(len), r2.data(), w.data(), f.data());
+      for (size_t n = 0; n < len; ++n) {
+        double w1, f1;
+        k.WAndGradFactor(std::sqrt(r2[n]), w1, f1);
+        EXPECT_EQ(std::memcmp(&w[n], &w1, sizeof w1), 0)
+            << SimdPathName(path) << ": W at r^2 = " << r2[n];
+        EXPECT_EQ(std::memcmp(&f[n], &f1, sizeof f1), 0)
+            << SimdPathName(path) << ": f at r^2 = " << r2[n];
+      }
+    }
   }
+  SetSimdPath(was);
 }
 
 }  // namespace
