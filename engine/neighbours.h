@@ -213,6 +213,7 @@ class NeighbourList {
   std::vector<int> wall_cand_begin_, tail_offset_, tail_j_;
   std::vector<double> tail_w_, tail_f_;
   std::vector<Vec2> built_at_;
+  std::vector<std::vector<int>> thread_cand_;  // Rebuild's buffers, one a thread, kept warm
   long long rebuilds_ = 0;
 };
 

@@ -116,7 +116,8 @@ void WriteSummary(const std::string& path, const RunSummary& s) {
     << ",\n  \"steps\": " << s.steps << ",\n  \"simulated_time\": " << Json(s.simulated_time)
     << ",\n  \"wall_time\": " << Json(s.wall_time)
     << ",\n  \"particle_steps_per_second\": " << Json(s.particle_steps_per_second)
-    << ",\n  \"threads\": " << s.threads << ",\n  \"simd\": " << JsonString(s.simd) << ",\n  \"final\": " << JsonObject(s.final_values, "  ")
+    << ",\n  \"threads\": " << s.threads << ",\n  \"simd\": " << JsonString(s.simd)
+    << ",\n  \"final\": " << JsonObject(s.final_values, "  ")
     << ",\n  \"equilibrium_window\": {\"from\": " << Json(s.equilibrium_from)
     << ", \"to\": " << Json(s.equilibrium_to) << ", \"rows\": " << s.equilibrium.rows
     << ", \"meaning\": "
