@@ -98,7 +98,32 @@ else
     { print }
     END { flush() }' out/validate/rows.md out/validate/tables.md > out/validate/tables.md.new
   mv out/validate/tables.md.new out/validate/tables.md
-  echo "$(sed 's/[;,] by `scripts.*//' out/validate/measured.txt); the rows of $rows on $(date -u +%Y-%m-%d); by \`scripts/update-tables.sh\`." > out/validate/measured.txt
+  awk -v rows="$rows" -v today="$(date -u +%Y-%m-%d)" '
+    # The line says when each row was last made: "Measured on MACHINE, DATE", then "; the rows
+    # of RUN... on DATE" by date, each run once, at the date it was last made.
+    { line = line $0 }
+    END {
+      sub(/[;,] by `scripts.*$/, "", line)
+      n = split(line, seg, "; the rows of ")
+      for (k = 2; k <= n; ++k) {
+        m = split(seg[k], w, " ")
+        for (i = 1; i <= m - 2; ++i) { if (!(w[i] in date)) order[++count] = w[i]; date[w[i]] = w[m] }
+      }
+      m = split(rows, w, " ")
+      for (i = 1; i <= m; ++i) { if (!(w[i] in date)) order[++count] = w[i]; date[w[i]] = today }
+      out = seg[1]
+      for (done = 0; done < count;) {
+        d = ""
+        for (i = 1; i <= count; ++i) if (!(order[i] in used) && (d == "" || date[order[i]] < d)) d = date[order[i]]
+        list = ""
+        for (i = 1; i <= count; ++i)
+          if (!(order[i] in used) && date[order[i]] == d) { list = list " " order[i]; used[order[i]] = 1; ++done }
+        out = out "; the rows of" list " on " d
+      }
+      print out "; by `scripts/update-tables.sh`."
+    }
+  ' out/validate/measured.txt > out/validate/measured.txt.new
+  mv out/validate/measured.txt.new out/validate/measured.txt
 fi
 {
   cat out/validate/measured.txt
