@@ -287,21 +287,22 @@ if want speed; then
 {
   echo "Measured on $machine, $(date -u +%Y-%m-%d), by \`scripts/update-tables.sh\`"
   echo "(\`build/bench/droplab_bench\`: the wetting case, all physics on, 2 s of steps per row,"
-  echo "three times; the fastest of the three, as the speed of this machine drifts)."
+  echo "three times; the fastest of the three, as the speed of this machine drifts; on AVX2 and"
+  echo "on the baseline x86-64 instructions, engine/simd.h, which give the same bytes)."
   echo
-  echo "| particles | threads | ms per step | particle-steps/s |"
-  echo "| --- | --- | --- | --- |"
+  echo "| particles | threads | instructions | ms per step | particle-steps/s |"
+  echo "| --- | --- | --- | --- | --- |"
   build/bench/droplab_bench --benchmark_format=csv --benchmark_repetitions=3 2>/dev/null |
     awk -F, 'NR > 1 && $1 ~ /WettingStep/ && $1 !~ /_(mean|median|stddev|cv)"?$/ {
-      # columns: name,iterations,real_time,cpu_time,time_unit,bytes,items,label,error_occurred,error_message,particle_steps_per_second,particles,threads
-      key = $12 " " $13
+      # columns: name,iterations,real_time,cpu_time,time_unit,bytes,items,label,error_occurred,error_message,particle_steps_per_second,particles,threads,vector_avx2
+      key = $12 " " $13 " " $14
       if (!(key in best)) order[++n] = key
       if (!(key in best) || $3 < best[key]) { best[key] = $3; rate[key] = $11 }
     }
     END {
       for (k = 1; k <= n; ++k) {
         split(order[k], f, " ")
-        printf "| %d | %d | %.2f | %.3g |\n", f[1], f[2], best[order[k]], rate[order[k]]
+        printf "| %d | %d | %s | %.2f | %.3g |\n", f[1], f[2], f[3] ? "avx2" : "baseline", best[order[k]], rate[order[k]]
       }
     }'
 } | replace README.md speed
