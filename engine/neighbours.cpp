@@ -81,21 +81,13 @@ NeighbourList::NeighbourList(const Params& p, double support)
 
 // Each thread gathers the candidates of its share of the particles (the static schedule's
 // share, in order) into its own buffer in one pass over the cells, then copies them to their
-// place once the offsets are known: one pass instead of one to count and one to fill. Rows of
-// three cells are contiguous in cell_items_ away from a periodic seam, and are scanned as one
-// range.
+// place once the offsets are known: one pass instead of one to count and one to fill.
 void NeighbourList::Rebuild(const State& s) {
   const int n = s.size();
   grid_.Bin(s.pos);
-  const double reach = support_ + skin_, reach2 = reach * reach;
+  const double reach = support_ + skin_;
   cand_offset_.resize(n + 1);
   cand_offset_[0] = 0;
-  const CellGrid& g = grid_;
-  const Vec2* pos = s.pos.data();
-  const int* items = g.cell_items_.data();
-  const int* start = g.cell_start_.data();
-  const bool periodic_x = g.box_.periodic(0), periodic_y = g.box_.periodic(1);
-  const bool any_periodic = g.box_.any();
 #pragma omp parallel
   {
     const int threads = omp_get_num_threads(), t = omp_get_thread_num();
@@ -108,28 +100,9 @@ void NeighbourList::Rebuild(const State& s) {
     const int lo = t * base + std::min(t, extra), hi = lo + base + (t < extra ? 1 : 0);
     for (int i = lo; i < hi; ++i) {
       const size_t first = buf.size();
-      const Vec2 xi = pos[i];
-      const auto scan = [&](int c0, int c1) {
-        for (int k = start[c0]; k < start[c1]; ++k) {
-          const int j = items[k];
-          const Vec2 d = any_periodic ? g.Separation(xi, pos[j]) : Vec2(xi - pos[j]);
-          if (d.squaredNorm() < reach2 && j != i) buf.push_back(j);
-        }
-      };
-      const int cx = g.CellX(xi.x()), cy = g.CellY(xi.y());
-      for (int dy = -1; dy <= 1; ++dy) {
-        const int y = CellGrid::Wrap(cy + dy, g.ny_, periodic_y);
-        if (y < 0) continue;
-        const int row = y * g.nx_;
-        if (cx > 0 && cx + 1 < g.nx_) {
-          scan(row + cx - 1, row + cx + 2);
-          continue;
-        }
-        for (int dxc = -1; dxc <= 1; ++dxc) {
-          const int x = CellGrid::Wrap(cx + dxc, g.nx_, periodic_x);
-          if (x >= 0) scan(row + x, row + x + 1);
-        }
-      }
+      grid_.ForEachWithin(s.pos, s.pos[i], reach, [&](int j, const Vec2&, double) {
+        if (j != i) buf.push_back(j);
+      });
       // Ascending index: the pair order then does not depend on when the lists were rebuilt,
       // so a restarted run sums in the same order as the run it continues.
       std::sort(buf.begin() + first, buf.end());

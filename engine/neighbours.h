@@ -111,6 +111,12 @@ class CellGrid {
   // whether it did.
   template <class F>
   bool VisitCellsNear(const Vec2& p, F&& f) const;
+  // Calls f(k0, k1) for ranges [k0, k1) of cell_items_ that together hold the particles of the
+  // cell of p and of each cell next to it, in the order VisitCellsNear visits the cells, until f
+  // returns true; returns whether it did. A row's three cells are one range away from a
+  // periodic seam and the grid's edges.
+  template <class F>
+  bool VisitItemRangesNear(const Vec2& p, F&& f) const;
   // Calls f(j, x_p - x_j, r^2) for the particles within `radius` of p until f returns true;
   // returns whether it did.
   template <class F>
@@ -165,11 +171,30 @@ bool CellGrid::VisitCellsNear(const Vec2& p, F&& f) const {
 }
 
 template <class F>
+bool CellGrid::VisitItemRangesNear(const Vec2& p, F&& f) const {
+  const int cx = CellX(p.x()), cy = CellY(p.y());
+  for (int dy = -1; dy <= 1; ++dy) {
+    const int y = Wrap(cy + dy, ny_, box_.periodic(1));
+    if (y < 0) continue;
+    const int row = y * nx_;
+    if (cx > 0 && cx + 1 < nx_) {
+      if (f(cell_start_[row + cx - 1], cell_start_[row + cx + 2])) return true;
+      continue;
+    }
+    for (int dxc = -1; dxc <= 1; ++dxc) {
+      const int x = Wrap(cx + dxc, nx_, box_.periodic(0));
+      if (x >= 0 && f(cell_start_[row + x], cell_start_[row + x + 1])) return true;
+    }
+  }
+  return false;
+}
+
+template <class F>
 bool CellGrid::VisitWithin(const std::vector<Vec2>& pos, const Vec2& p, double radius,
                            F&& f) const {
   const double radius2 = radius * radius;
-  return VisitCellsNear(p, [&](int c) {
-    for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+  return VisitItemRangesNear(p, [&](int k0, int k1) {
+    for (int k = k0; k < k1; ++k) {
       const int j = cell_items_[k];
       const Vec2 d = Separation(p, pos[j]);
       const double r2 = d.squaredNorm();
