@@ -4,7 +4,9 @@
 # may change).
 #   scripts/compare-validation.sh base [--all] [RUN...]
 #       runs them and writes each row's band (its min, max and mean over the three) to
-#       assets/validation-band.tsv; remade only when the physics changes on purpose
+#       assets/validation-band.tsv; remade only when the physics changes on purpose. With RUN...
+#       named and the file there, only those runs' rows are replaced (the others kept, a comment
+#       line saying which were remade when), for a change that moves some rows on purpose
 #   scripts/compare-validation.sh check [--all] [RUN...]
 #       runs them on this tree and checks each row against the band: its mean over the three
 #       must lie inside the band widened by 0.3 points of relative error (0.3 degrees for
@@ -19,7 +21,7 @@
 # scores the ones there again instead of running.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-usage() { sed -n 2,21p "$0" >&2; exit 2; }
+usage() { sed -n 2,23p "$0" >&2; exit 2; }
 [[ $# -ge 1 && ( $1 == base || $1 == check ) ]] || usage
 mode=$1
 shift
@@ -33,6 +35,7 @@ bin=${DROPLAB:-build/app/droplab}
 [[ $mode == base || -f $band ]] || { echo "compare-validation.sh: no $band: run 'base' on the tree before the change" >&2; exit 1; }
 
 runs=("$@")
+named=$#
 if [[ ${#runs[@]} -eq 0 ]]; then
   mapfile -t runs < <("$bin" validate --help | sed -n 's/.*(default: all): //p' | tr ',' '\n' |
     sed 's/^ *//; s/ *$//' | grep -v '^$')
@@ -100,6 +103,23 @@ join3() {
     "$out"/cfl_*.tsv
 }
 
+if [[ $mode == base ]] && (( named )) && [[ -f $band ]]; then
+  # The named runs' rows in place of theirs; a row new to the band goes at its end.
+  join3 > "$out/joined.tsv"
+  note="# the rows of ${runs[*]} remade ($(date -u +%Y-%m-%d), commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown))"
+  awk -F'\t' -v note="$note" -v names="${runs[*]}" '
+    BEGIN { split(names, w, " "); for (k in w) named[w[k]] = 1 }
+    FNR == NR { if (!($1 in named)) next
+                key = $1 "\t" $2; fresh[key] = $0; remade[$1] = 1; order[++n] = key; next }
+    $1 == "run" { print note; print; next }
+    $1 in remade { key = $1 "\t" $2; if (key in fresh && !(key in done)) print fresh[key]; done[key] = 1; next }
+    { print }
+    END { for (k = 1; k <= n; ++k) if (!(order[k] in done)) print fresh[order[k]] }' \
+    "$out/joined.tsv" "$band" > "$band.new"
+  mv "$band.new" "$band"
+  echo "compare-validation.sh: replaced the rows of ${#runs[@]} runs in $band" >&2
+  exit 0
+fi
 if [[ $mode == base ]]; then
   {
     echo "# the band of each validation row over time.acoustic_cfl $cfls (scripts/compare-validation.sh base, $(date -u +%Y-%m-%d), commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown))"
