@@ -11,19 +11,37 @@
 
 namespace droplab {
 namespace {
-constexpr const char* kHeader = "x,y,vx,vy,rho,phase,ax,ay,cbar";
+// Version 1 (before the curvature and the wall angles were stored) is still read.
+constexpr const char* kHeader = "x,y,vx,vy,rho,phase,ax,ay,cbar,curvature";
+constexpr const char* kHeaderVersion1 = "x,y,vx,vy,rho,phase,ax,ay,cbar";
 }  // namespace
 
 void WriteStateFile(const std::string& path, const Params& p, const State& s) {
-  std::string text = "# DropLab state, version 1\n";
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "# time %.17g\n# step %lld\n%s\n", s.time,
-                static_cast<long long>(s.step), kHeader);
+  std::string text = "# DropLab state, version 2\n";
+  char buf[320];
+  std::snprintf(buf, sizeof buf, "# time %.17g\n# step %lld\n", s.time,
+                static_cast<long long>(s.step));
   text += buf;
+  // The wall particles whose angle is not their wall's static one: those a contact line set.
+  State fresh;
+  fresh.n_fluid = s.n_fluid;
+  fresh.pos = s.pos;
+  fresh.wall_side = s.wall_side;
+  fresh.wall_cos.resize(s.n_wall());
+  fresh.wall_sin.resize(s.n_wall());
+  AssignWallAngles(p, fresh);
+  for (int k = 0; k < s.n_wall(); ++k) {
+    if (s.wall_cos[k] == fresh.wall_cos[k] && s.wall_sin[k] == fresh.wall_sin[k]) continue;
+    std::snprintf(buf, sizeof buf, "# wall_angle %d %.17g %.17g\n", k, s.wall_cos[k],
+                  s.wall_sin[k]);
+    text += buf;
+  }
+  text += std::string(kHeader) + "\n";
   for (int i = 0; i < s.n_fluid; ++i) {
-    std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g,%.17g,%.17g\n",
+    std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g,%.17g,%.17g,%.17g\n",
                   s.pos[i].x(), s.pos[i].y(), s.vel[i].x(), s.vel[i].y(), s.rho[i],
-                  p.phases[s.phase[i]].name.c_str(), s.accel[i].x(), s.accel[i].y(), s.cbar[i]);
+                  p.phases[s.phase[i]].name.c_str(), s.accel[i].x(), s.accel[i].y(), s.cbar[i],
+                  s.curvature[i]);
     text += buf;
   }
   WriteFileAtomically(path, text);
@@ -49,13 +67,20 @@ State ReadStateFile(const std::string& path, const Params& p) {
 State ReadState(std::istream& in, const std::string& path, const Params& p) {
   struct Row {
     Vec2 x, v, a;
-    double rho, cbar;
+    double rho, cbar, curvature;
     int phase;
   };
+  struct WallAngle {
+    long long k;
+    double cos, sin;
+    std::string where;
+  };
   std::vector<Row> rows;
+  std::vector<WallAngle> wall_angles;
   double time = 0;
   long long step = 0;
   bool have_header = false;
+  int columns = 10;
   const double half = 0.5 * p.dx;
   std::string line;
   for (int n = 1; std::getline(in, line); ++n) {
@@ -69,20 +94,34 @@ State ReadState(std::istream& in, const std::string& path, const Params& p) {
         throw InputError(where + "expected '# time SECONDS', a time >= 0");
       if (key == "step" && !(h >> step && step >= 0))
         throw InputError(where + "expected '# step N', N >= 0");
+      if (key == "wall_angle") {
+        WallAngle a{-1, 0, 0, where};
+        std::string extra;
+        if (!(h >> a.k >> a.cos >> a.sin) || (h >> extra) || a.k < 0 ||
+            !(std::abs(a.cos) <= 1 && std::abs(a.sin) <= 1))
+          throw InputError(where +
+                           "expected '# wall_angle K COS SIN', K a wall particle's index >= 0 "
+                           "and COS, SIN in [-1, 1]");
+        wall_angles.push_back(a);
+      }
       continue;
     }
     if (!have_header) {
-      if (line != kHeader) throw InputError(where + "expected the header " + kHeader);
+      if (line == kHeaderVersion1)
+        columns = 9;
+      else if (line != kHeader)
+        throw InputError(where + "expected the header " + kHeader);
       have_header = true;
       continue;
     }
     std::istringstream r(line);
-    std::string f[10];
+    std::string f[11];
     int k = 0;
-    while (k < 10 && std::getline(r, f[k], ',')) ++k;
-    if (k != 9) throw InputError(where + "expected 9 comma-separated values");
-    double v[9];
-    for (int c = 0; c < 9; ++c)
+    while (k < 11 && std::getline(r, f[k], ',')) ++k;
+    if (k != columns)
+      throw InputError(where + "expected " + std::to_string(columns) + " comma-separated values");
+    double v[10] = {};
+    for (int c = 0; c < columns; ++c)
       if (c != 5 && !FiniteNumber(f[c], v[c]))
         throw InputError(where + "expected a finite number in column " + std::to_string(c + 1) +
                          ", got '" + f[c] + "'");
@@ -92,6 +131,7 @@ State ReadState(std::istream& in, const std::string& path, const Params& p) {
     row.rho = v[4];
     row.a = Vec2(v[6], v[7]);
     row.cbar = v[8];
+    row.curvature = v[9];
     row.phase = -1;
     for (size_t q = 0; q < p.phases.size(); ++q)
       if (p.phases[q].name == f[5]) row.phase = static_cast<int>(q);
@@ -125,6 +165,7 @@ State ReadState(std::istream& in, const std::string& path, const Params& p) {
     s.colour[i] = rows[i].phase == p.main_phase ? 1.0 : 0.0;
     s.accel[i] = rows[i].a;
     s.cbar[i] = rows[i].cbar;
+    s.curvature[i] = rows[i].curvature;
   }
   for (int k = 0; k < walls.n_wall(); ++k) {
     const int i = nf + k, w = walls.n_fluid + k;
@@ -137,6 +178,22 @@ State ReadState(std::istream& in, const std::string& path, const Params& p) {
   s.wall_sin = walls.wall_sin;
   s.wall_probe = walls.wall_probe;
   s.wall_side = walls.wall_side;
+  // Only on the walls whose contact lines this case measures (every wall under the force
+  // model, the walls with a window under the angle model): there the lines set the angles
+  // afresh at every step, and the stored ones are what the first step's wall colour reads.
+  // Elsewhere the wall keeps the case's static angle (a restart into a case without lines).
+  const auto ruled_by_lines = [&](int side) {
+    if (side < 0) return false;
+    return p.contact_model == ContactModel::kForce || p.walls[side].HasWindow();
+  };
+  for (const WallAngle& a : wall_angles) {
+    if (a.k >= walls.n_wall())
+      throw InputError(a.where + "no wall particle " + std::to_string(a.k) +
+                       " in the case (it has " + std::to_string(walls.n_wall()) + ")");
+    if (!ruled_by_lines(s.wall_side[a.k])) continue;
+    s.wall_cos[a.k] = a.cos;
+    s.wall_sin[a.k] = a.sin;
+  }
   return s;
 }
 

@@ -95,6 +95,31 @@ TEST(Run, RestartContinuesBitForBit) {
             4 + 5100);  // 3 comment lines, header, rows
 }
 
+// The contact lines read the last step's curvature and their wall particles keep the last
+// step's angles: state.csv carries both, so a restart under a window or the contact-line force
+// continues bit for bit too. The window's lines pin in the first microseconds of the wetting
+// start and the force model's lines move, so both paths are exercised.
+TEST(Run, RestartWithContactLinesContinuesBitForBit) {
+  for (const std::vector<std::string>& model :
+       {std::vector<std::string>{"surface.advancing_angle=70", "surface.receding_angle=50"},
+        std::vector<std::string>{"surface.contact_model=force", "surface.line_friction=0.3"}}) {
+    const fs::path whole = Fresh("lines_whole"), first = Fresh("lines_first"),
+                   second = Fresh("lines_second");
+    auto sets = [&](const char* end) {
+      std::vector<std::string> v = model;
+      v.push_back(std::string("time.end=") + end);
+      v.push_back("time.output_interval=10e-6");
+      return v;
+    };
+    ASSERT_EQ(RunWetting(whole.string(), 2, sets("20e-6")), 0);
+    ASSERT_EQ(RunWetting(first.string(), 2, sets("10e-6")), 0);
+    ASSERT_EQ(RunWetting(second.string(), 2, sets("20e-6"), (first / "state.csv").string()), 0);
+    const std::string state = Slurp(first / "state.csv");
+    EXPECT_NE(state.find("\n# wall_angle "), std::string::npos) << model[0];
+    EXPECT_EQ(Slurp(whole / "state.csv"), Slurp(second / "state.csv")) << model[0];
+  }
+}
+
 TEST(Run, BlowUpStopsWithTimeAndStepAndLeavesValidFiles) {
   // c0 = 2 m/s is far too soft for the wetting start: the density error passes 10 %.
   const fs::path out = Fresh("blowup");

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "app/case/case_file.h"
+#include "engine/setup.h"
 #include "support/test_paths.h"
 
 namespace droplab {
@@ -44,6 +45,54 @@ TEST(StateFile, ReadsAGoodRowAndRefusesBadOnes) {
     EXPECT_NE(p.find(b.message), std::string::npos) << b.row << " gave: " << p;
   }
   EXPECT_NE(Problem("").find("no particles in the state file"), std::string::npos);
+}
+
+// Version 2 adds the curvature and the wall angles the contact lines set.
+State ReadV2(const Params& p, const std::string& head, const std::string& rows) {
+  std::istringstream in("# DropLab state, version 2\n# time 1e-05\n# step 10\n" + head +
+                        "x,y,vx,vy,rho,phase,ax,ay,cbar,curvature\n" + rows);
+  return ReadState(in, "s.csv", p);
+}
+
+std::string ProblemV2(const std::string& head, const std::string& rows) {
+  try {
+    ReadV2(LoadCase(test::CasePath("wetting")).params, head, rows);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(StateFile, ReadsVersion2WithCurvatureAndWallAngles) {
+  Params p = LoadCase(test::CasePath("wetting")).params;
+  const std::string row = "1e-4,5e-5,0,0,1000,water,0,0,0,250\n";
+  const State walls = BuildInitialState(p);
+  int k = 0;
+  while (walls.wall_side[k] != kBottom) ++k;
+  const std::string angle = "# wall_angle " + std::to_string(k) + " 0.25 0.96824583655185426\n";
+  EXPECT_EQ(ReadV2(p, "", row).curvature[0], 250.0);
+  // The stored angle is taken only where this case's lines set the angles.
+  EXPECT_EQ(ReadV2(p, angle, row).wall_cos[k], walls.wall_cos[k]);
+  p.contact_model = ContactModel::kForce;
+  EXPECT_EQ(ReadV2(p, angle, row).wall_cos[k], 0.25);
+  p.contact_model = ContactModel::kAngle;
+  p.walls[kBottom].receding_angle_deg = 50;
+  p.walls[kBottom].advancing_angle_deg = 70;
+  EXPECT_EQ(ReadV2(p, angle, row).wall_cos[k], 0.25);
+
+  EXPECT_NE(ProblemV2("", "1e-4,5e-5,0,0,1000,water,0,0,0\n")
+                .find("s.csv:5: expected 10 comma-separated values"),
+            std::string::npos);
+  EXPECT_NE(ProblemV2("", "1e-4,5e-5,0,0,1000,water,0,0,0,nan\n").find("column 10, got 'nan'"),
+            std::string::npos);
+  for (const char* bad : {"# wall_angle 3 2 0\n", "# wall_angle -1 0.5 0.5\n",
+                          "# wall_angle 3 0.5\n", "# wall_angle 3 0.5 0.5 7\n"})
+    EXPECT_NE(ProblemV2(bad, row).find("s.csv:4: expected '# wall_angle K COS SIN'"),
+              std::string::npos)
+        << bad;
+  EXPECT_NE(ProblemV2("# wall_angle 999999 0.5 0.5\n", row)
+                .find("s.csv:4: no wall particle 999999 in the case"),
+            std::string::npos);
 }
 
 }  // namespace
