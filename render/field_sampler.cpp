@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "engine/kernel.h"
 
@@ -28,14 +29,46 @@ FieldSampler::FieldSampler(const Snapshot& s) : snap_(s), kernel_(s.h), cell_(2 
   items_.resize(s.n_fluid);
   std::vector<int> fill(start_.begin(), start_.end() - 1);
   for (int i = 0; i < s.n_fluid; ++i) items_[fill[cell[i]]++] = i;
+  // An empty cell's range is empty (+inf, -inf); a colour that is not a number makes its
+  // cell's range everything, so that only sampling decides there.
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  cell_min_.assign(nx_ * ny_, kInf);
+  cell_max_.assign(nx_ * ny_, -kInf);
+  for (int i = 0; i < s.n_fluid; ++i) {
+    const double c = s.cbar[i];
+    const bool finite = std::isfinite(c);
+    cell_min_[cell[i]] = std::min(cell_min_[cell[i]], finite ? c : -kInf);
+    cell_max_[cell[i]] = std::max(cell_max_[cell[i]], finite ? c : kInf);
+  }
+}
+
+FieldSampler::Block FieldSampler::CellsNear(const Vec2& p) const {
+  const int cx = static_cast<int>(std::floor((p.x() - origin_.x()) / cell_));
+  const int cy = static_cast<int>(std::floor((p.y() - origin_.y()) / cell_));
+  return {std::max(cx - 1, 0), std::min(cx + 1, nx_ - 1), std::max(cy - 1, 0),
+          std::min(cy + 1, ny_ - 1)};
+}
+
+FieldSampler::Side FieldSampler::SideOf(const Vec2& p, double level) const {
+  constexpr double kMargin = 1e-9;
+  const Block b = CellsNear(p);
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (int y = b.y0; y <= b.y1; ++y)
+    for (int x = b.x0; x <= b.x1; ++x) {
+      lo = std::min(lo, cell_min_[y * nx_ + x]);
+      hi = std::max(hi, cell_max_[y * nx_ + x]);
+    }
+  if (lo > hi) return Side::kEmpty;
+  if (lo >= level + kMargin) return Side::kAbove;
+  if (hi <= level - kMargin) return Side::kBelow;
+  return Side::kUnknown;
 }
 
 template <class F>
 void FieldSampler::ForNear(const Vec2& p, F&& f) const {
-  const int cx = static_cast<int>(std::floor((p.x() - origin_.x()) / cell_));
-  const int cy = static_cast<int>(std::floor((p.y() - origin_.y()) / cell_));
-  for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, ny_ - 1); ++y)
-    for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, nx_ - 1); ++x)
+  const Block b = CellsNear(p);
+  for (int y = b.y0; y <= b.y1; ++y)
+    for (int x = b.x0; x <= b.x1; ++x)
       for (int k = start_[y * nx_ + x]; k < start_[y * nx_ + x + 1]; ++k) {
         const int j = items_[k];
         const double r = (p - snap_.pos[j]).norm();
@@ -70,11 +103,22 @@ std::vector<std::pair<Vec2, Vec2>> InterfaceSegments(const FieldSampler& f, cons
                                                      const Vec2& hi, double step) {
   const int nx = static_cast<int>((hi.x() - lo.x()) / step) + 1;
   const int ny = static_cast<int>((hi.y() - lo.y()) / step) + 1;
+  // Each grid point's side of the 0.5 level from the colour's range near it; a point is sampled
+  // only where a square it corners may be crossed (most of the grid lies well inside one
+  // phase), so the segments are those of sampling every point, at a fraction of the cost.
+  using Side = FieldSampler::Side;
   std::vector<double> c(static_cast<size_t>(nx) * ny);
-  std::vector<char> ok(c.size());
+  std::vector<Side> side(c.size());
+  std::vector<char> sampled(c.size(), 0);
   for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i)
-      ok[j * nx + i] = f.Colour(lo + step * Vec2(i, j), c[j * nx + i]);
+    for (int i = 0; i < nx; ++i) side[j * nx + i] = f.SideOf(lo + step * Vec2(i, j), 0.5);
+  const auto sample = [&](int k, int i, int j) {
+    if (sampled[k] || side[k] == Side::kEmpty) return;
+    sampled[k] = 1;
+    side[k] = !f.Colour(lo + step * Vec2(i, j), c[k]) ? Side::kEmpty
+              : c[k] >= 0.5                           ? Side::kAbove
+                                                      : Side::kBelow;
+  };
   std::vector<std::pair<Vec2, Vec2>> segs;
   const auto cross = [&](const Vec2& a, double ca, const Vec2& b, double cb) {
     return Vec2(a + (0.5 - ca) / (cb - ca) * (b - a));
@@ -82,7 +126,17 @@ std::vector<std::pair<Vec2, Vec2>> InterfaceSegments(const FieldSampler& f, cons
   for (int j = 0; j + 1 < ny; ++j) {
     for (int i = 0; i + 1 < nx; ++i) {
       const int k[4] = {j * nx + i, j * nx + i + 1, (j + 1) * nx + i + 1, (j + 1) * nx + i};
-      if (!ok[k[0]] || !ok[k[1]] || !ok[k[2]] || !ok[k[3]]) continue;
+      const Side s0 = side[k[0]];
+      if ((s0 == Side::kAbove || s0 == Side::kBelow) && side[k[1]] == s0 && side[k[2]] == s0 &&
+          side[k[3]] == s0)
+        continue;  // all four on one side: no crossing
+      sample(k[0], i, j);
+      sample(k[1], i + 1, j);
+      sample(k[2], i + 1, j + 1);
+      sample(k[3], i, j + 1);
+      if (side[k[0]] == Side::kEmpty || side[k[1]] == Side::kEmpty || side[k[2]] == Side::kEmpty ||
+          side[k[3]] == Side::kEmpty)
+        continue;
       const Vec2 p[4] = {lo + step * Vec2(i, j), lo + step * Vec2(i + 1, j),
                          lo + step * Vec2(i + 1, j + 1), lo + step * Vec2(i, j + 1)};
       std::vector<Vec2> pts;

@@ -15,8 +15,18 @@ class FieldSampler {
   // false where no fluid particle is within 2h.
   bool Colour(const Vec2& p, double& cbar) const;
   bool Velocity(const Vec2& p, Vec2& v) const;
+  // Where Colour at p lies against a level, told from the range of the colour over the cells
+  // Colour reads, without sampling: kUnknown where only sampling can tell, kEmpty where no
+  // particle is near (Colour returns false). The margin is far above what rounding can move
+  // a weighted mean by.
+  enum class Side : signed char { kBelow, kAbove, kUnknown, kEmpty };
+  Side SideOf(const Vec2& p, double level) const;
 
  private:
+  struct Block {
+    int x0, x1, y0, y1;
+  };
+  Block CellsNear(const Vec2& p) const;
   template <class F>
   void ForNear(const Vec2& p, F&& f) const;
   const Snapshot& snap_;
@@ -25,6 +35,7 @@ class FieldSampler {
   double cell_;
   int nx_, ny_;
   std::vector<int> start_, items_;
+  std::vector<double> cell_min_, cell_max_;  // of the colour over each cell's particles
 };
 
 // Segments of the 0.5 level of the smoothed colour inside the rectangle, by marching squares

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <map>
 #include <numbers>
 
@@ -123,6 +125,82 @@ TEST(Renderer, InterfaceOfADiscIsAClosedLineAtItsRadius) {
   for (const auto& [a, b] : segs)
     for (const Vec2& p : {a, b}) ++ends[{std::lround(p.x() * 1e6), std::lround(p.y() * 1e6)}];
   for (const auto& [p, n] : ends) EXPECT_EQ(n, 2);
+}
+
+// Marching squares with every grid point sampled, as InterfaceSegments did before it learnt
+// to sample only where a square may be crossed: the reference it must give to the bit.
+std::vector<std::pair<Vec2, Vec2>> SampleEverywhere(const FieldSampler& f, const Vec2& lo,
+                                                    const Vec2& hi, double step) {
+  const int nx = static_cast<int>((hi.x() - lo.x()) / step) + 1;
+  const int ny = static_cast<int>((hi.y() - lo.y()) / step) + 1;
+  std::vector<double> c(static_cast<size_t>(nx) * ny);
+  std::vector<char> ok(c.size());
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) ok[j * nx + i] = f.Colour(lo + step * Vec2(i, j), c[j * nx + i]);
+  std::vector<std::pair<Vec2, Vec2>> segs;
+  for (int j = 0; j + 1 < ny; ++j)
+    for (int i = 0; i + 1 < nx; ++i) {
+      const int k[4] = {j * nx + i, j * nx + i + 1, (j + 1) * nx + i + 1, (j + 1) * nx + i};
+      if (!ok[k[0]] || !ok[k[1]] || !ok[k[2]] || !ok[k[3]]) continue;
+      const Vec2 p[4] = {lo + step * Vec2(i, j), lo + step * Vec2(i + 1, j),
+                         lo + step * Vec2(i + 1, j + 1), lo + step * Vec2(i, j + 1)};
+      std::vector<Vec2> pts;
+      for (int e = 0; e < 4; ++e) {
+        const double ca = c[k[e]], cb = c[k[(e + 1) % 4]];
+        if ((ca >= 0.5) != (cb >= 0.5))
+          pts.push_back(p[e] + (0.5 - ca) / (cb - ca) * (p[(e + 1) % 4] - p[e]));
+      }
+      if (pts.size() == 2) segs.emplace_back(pts[0], pts[1]);
+      if (pts.size() == 4) {
+        segs.emplace_back(pts[0], pts[1]);
+        segs.emplace_back(pts[2], pts[3]);
+      }
+    }
+  return segs;
+}
+
+bool SameBits(const std::vector<std::pair<Vec2, Vec2>>& a,
+              const std::vector<std::pair<Vec2, Vec2>>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t k = 0; k < a.size(); ++k)
+    if (std::memcmp(a[k].first.data(), b[k].first.data(), 2 * sizeof(double)) != 0 ||
+        std::memcmp(a[k].second.data(), b[k].second.data(), 2 * sizeof(double)) != 0)
+      return false;
+  return true;
+}
+
+TEST(Renderer, InterfaceSampledNearItGivesTheSegmentsOfSamplingEverywhere) {
+  // Two discs (one touching the lattice's edge) with the colour just at 0.5 in places, a
+  // rectangle larger than the fluid, and then a colour that is not a number.
+  Snapshot s = Lattice();
+  const CubicSpline2D k(s.h);
+  for (int i = 0; i < s.n_fluid; ++i)
+    s.phase[i] = (s.pos[i] - Vec2(12, 9)).norm() < 6 || (s.pos[i] - Vec2(34, 16)).norm() < 5;
+  for (int i = 0; i < s.n_fluid; ++i) {
+    double sum = 0;
+    for (int j = 0; j < s.n_fluid; ++j)
+      sum += (s.phase[j] == 1) * k.W((s.pos[i] - s.pos[j]).norm());
+    s.cbar[i] = sum;
+  }
+  s.cbar[5] = 0.5;
+  s.cbar[300] = 0.5 + 1e-12;
+  for (const double step : {0.5, 0.37}) {
+    const FieldSampler field(s);
+    const auto segs = InterfaceSegments(field, {-3, -2}, {43, 23}, step);
+    EXPECT_GT(segs.size(), 40u);
+    EXPECT_TRUE(SameBits(segs, SampleEverywhere(field, {-3, -2}, {43, 23}, step))) << step;
+  }
+  s.cbar[410] = std::numeric_limits<double>::quiet_NaN();
+  const FieldSampler field(s);
+  EXPECT_TRUE(SameBits(InterfaceSegments(field, {0, 0}, {40, 20}, 0.5),
+                       SampleEverywhere(field, {0, 0}, {40, 20}, 0.5)));
+  // A colour that climbs slowly through 0.5, so that the range near a point is narrow and
+  // close to the level: where the range is trusted too far, a crossing goes missing.
+  for (int i = 0; i < s.n_fluid; ++i) s.cbar[i] = 0.3 + 0.4 * s.pos[i].x() / 40;
+  const FieldSampler ramp(s);
+  const auto segs = InterfaceSegments(ramp, {0, 0}, {40, 20}, 0.5);
+  EXPECT_GT(segs.size(), 30u);
+  EXPECT_TRUE(SameBits(segs, SampleEverywhere(ramp, {0, 0}, {40, 20}, 0.5)));
 }
 
 TEST(Renderer, SameSnapshotSameBytes) {
