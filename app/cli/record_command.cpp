@@ -126,6 +126,8 @@ int Record(RecordOptions o) {
   SnapshotQueue queue(4);
   RunDriver driver(*r.solver, o.frame_dt);
   std::thread engine([&] {
+    // OpenMP keeps the thread count per thread: Prepare's call set only this one's.
+    if (o.threads > 0) omp_set_num_threads(o.threads);
     ProgressLine progress(r.c.name, *r.solver);
     driver.Run([&] { queue.Push(TakeSnapshot(*r.solver)); }, &progress);
     queue.Close();
