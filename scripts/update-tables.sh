@@ -6,6 +6,7 @@
 #   solver speed             build/bench/droplab_bench
 #   render speed             build/bench/droplab_render_bench
 #   recording overhead       droplab run against droplab record of each paper case
+#   window                   droplab gui under Xvfb: frames/s and the engine's steps/s
 #   session speed            droplab run against droplab session of the wetting case
 #   solver profile           droplab run --profile of each paper case
 #   time to answer           three runs on 1 and 2 threads, by this commit and by the commit
@@ -18,7 +19,7 @@
 #   scripts/update-tables.sh                  every table
 #   scripts/update-tables.sh --only NAME...   just these (keys accuracy convergence hysteresis
 #                                             speed profile time_to_answer render_speed
-#                                             recording session_speed studies)
+#                                             recording window session_speed studies)
 #   scripts/update-tables.sh --rows RUN...    the accuracy table's rows of these validation runs
 #                                             run again and put in place of theirs (new runs
 #                                             added at the end) in out/validate/tables.md, which
@@ -26,7 +27,7 @@
 #                                             accuracy and convergence tables from it
 set -euo pipefail
 cd "$(dirname "$0")/.."
-tables="keys accuracy convergence hysteresis speed profile time_to_answer render_speed recording session_speed studies"
+tables="keys accuracy convergence hysteresis speed profile time_to_answer render_speed recording window session_speed studies"
 only=""
 rows=""
 if [[ ${1:-} == --rows ]]; then
@@ -425,10 +426,11 @@ if want recording; then
 {
   echo "Measured on $machine, $(date -u +%Y-%m-%d), by \`scripts/update-tables.sh\`: each paper case"
   echo "run bare (\`droplab run\`) and recorded (\`droplab record\`, 1280x720 MP4, phase colours,"
-  echo "interface and caption, a frame every \`time.output_interval\`), 2 threads."
+  echo "interface and caption, a frame every \`time.output_interval\`) in the particle and the"
+  echo "smooth style, 2 threads, one after the other."
   echo
-  echo "| case | simulated (ms) | frames | bare run (s) | recording (s) | ratio |"
-  echo "| --- | --- | --- | --- | --- | --- |"
+  echo "| case | simulated (ms) | frames | bare run (s) | particles (s) | ratio | smooth (s) | ratio |"
+  echo "| --- | --- | --- | --- | --- | --- | --- | --- |"
   for c in tank wetting shear; do
     t0=$(date +%s.%N)
     build/app/droplab run "cases/$c.toml" --quiet --out "out/overhead/$c"
@@ -436,11 +438,33 @@ if want recording; then
     frames=$(build/app/droplab record "cases/$c.toml" --overlay interface,caption \
       --mp4 "out/overhead/$c.mp4" 2>&1 | sed -n 's/.*: \([0-9]*\) frames$/\1/p')
     t2=$(date +%s.%N)
+    build/app/droplab record "cases/$c.toml" --overlay interface,caption --style smooth \
+      --mp4 "out/overhead/${c}_smooth.mp4" > /dev/null 2>&1
+    t3=$(date +%s.%N)
     end=$(sed -n 's/^end = //p' "cases/$c.toml")
-    awk -v c="$c" -v e="$end" -v f="$frames" -v a="$t0" -v b="$t1" -v d="$t2" 'BEGIN {
-      printf "| %s | %.3g | %s | %.1f | %.1f | %.2f |\n", c, e * 1e3, f, b - a, d - b, (d - b) / (b - a) }'
+    awk -v c="$c" -v e="$end" -v f="$frames" -v a="$t0" -v b="$t1" -v d="$t2" -v g="$t3" 'BEGIN {
+      printf "| %s | %.3g | %s | %.1f | %.1f | %.2f | %.1f | %.2f |\n", c, e * 1e3, f, b - a, d - b,
+        (d - b) / (b - a), g - d, (g - d) / (b - a) }'
   done
 } | replace README.md recording
+fi
+if want window; then
+{
+  echo "Measured on $machine, $(date -u +%Y-%m-%d), by \`scripts/update-tables.sh\`: \`droplab gui"
+  echo "cases/wetting.toml --play\` in a 1280x720 window under Xvfb, 15 s of the engine running free"
+  echo "beside it (\`time.end\` set past them), each style three times interleaved and the run with"
+  echo "the most steps shown; frames and steps over the whole 15 s, start-up included."
+  echo
+  echo "| style | frames/s | engine steps/s |"
+  echo "| --- | --- | --- |"
+  for k in 1 2 3; do
+    for style in particles smooth; do
+      xvfb-run -a -s "-screen 0 1280x800x24" timeout -s INT 15 build/app/droplab gui \
+        cases/wetting.toml --play --style "$style" --set time.end=1 2>&1 |
+        sed -n "s/.*: \([0-9.]*\) frames\/s, \([0-9]*\) steps\/s$/$style \1 \2/p" || true
+    done
+  done | sort -k1,1 -k3,3gr | awk '!seen[$1]++ { printf "| %s | %.1f | %d |\n", $1, $2, $3 }'
+} | replace README.md window
 fi
 # This machine's speed drifts by 20 % from minute to minute, so the three runs are interleaved
 # and repeated, and each row is the fastest of its repeats.

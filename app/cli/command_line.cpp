@@ -211,6 +211,10 @@ void DeclareGui(CLI::App& app, Commands& c) {
       ->type_name("SCRIPT");
   s.add_option("--out", o.out, "--session: folder for the files the script writes")
       ->capture_default_str();
+  s.add_option("--threads", o.threads,
+               "the engine's OpenMP threads (results are the same bytes on any number); "
+               "default: all cores but one, which the window draws on")
+      ->check(WholeNumber(1, 1024));
 }
 
 void DeclareCompare(CLI::App& app, Commands& c) {

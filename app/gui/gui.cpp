@@ -1,5 +1,7 @@
 #include "app/gui/gui.h"
 
+#include <omp.h>
+
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -82,12 +84,13 @@ WorldRect Visible(const Snapshot& s, const View& v) {
 class Gui {
  public:
   Gui(GuiWindow& window, const Case& c, const std::vector<std::string>& overrides,
-      RenderStyle style)
-      // A snapshot (and its diagnostics) each 1/30 s: the window shows no more, and each
-      // costs the engine a few ms.
+      RenderStyle style, int threads)
+      // A snapshot each 1/30 s: the window shows no more. Its diagnostics (the panels'
+      // numbers and plots, the contact-line zoom's place) each 1/10 s: measuring costs the
+      // engine some 5 ms.
       : window_(window),
-        engine_(c.params, /*start_paused=*/true, /*publish_while_running=*/true,
-                std::chrono::milliseconds(33)) {
+        engine_(c.params, /*start_paused=*/true, /*publish_while_running=*/true, kPublishEvery,
+                std::chrono::milliseconds(100), threads) {
     view_.width = window.width();
     view_.height = window.height();
     view_.overlays[kOverlayInterface] = view_.overlays[kOverlayCaption] = true;
@@ -132,8 +135,11 @@ class Gui {
       Frame(window_.TakeInput());
       ++frames_;
       // At most 60 frames a second: the display shows no more (where swapping waits for it,
-      // as on a real screen, this does nothing), and the engine needs the cores.
-      const double left = 1.0 / 60 - (glfwGetTime() - now);
+      // as on a real screen, this does nothing), and the engine needs the cores. While the
+      // engine runs, no more than the snapshots it publishes: a frame between two shows the
+      // same drop again, at the cost of the engine's steps.
+      const double period = engine_running_ ? kPublishEvery.count() * 1e-3 : 1.0 / 60;
+      const double left = period - (glfwGetTime() - now);
       if (left > 0) std::this_thread::sleep_for(std::chrono::duration<double>(left));
     }
     // What the window cost: frames drawn and engine steps, each a second of wall time.
@@ -168,6 +174,7 @@ class Gui {
     ImGui::NewFrame();
     snapshot_ = engine_.LatestSnapshot();
     const EngineStatus status = engine_.Status();
+    engine_running_ = !status.paused;
     const Params p = engine_.CurrentParams();
     panels_->Draw(status, ReferenceAnswers(p, MainParticles(snapshot_)));
     HelpPanel();
@@ -311,8 +318,10 @@ class Gui {
     sent_ = want;
   }
 
+  static constexpr std::chrono::milliseconds kPublishEvery{33};
   GuiWindow& window_;
   EngineThread engine_;
+  bool engine_running_ = false;
   View view_;
   std::unique_ptr<Panels> panels_;
   std::unique_ptr<FrameRenderer> renderer_;
@@ -365,7 +374,11 @@ int RunGui(const GuiOptions& o) {
                  o.style.c_str());
     return kExitError;
   }
-  Gui gui(*window, c, o.overrides, style);
+  // The window draws while the engine runs free: with a thread on every core the engine's
+  // threads wait at each of the step's barriers for the one the drawing took the core of (on
+  // 2 cores: 275 steps/s on 2 threads, 350 on 1, at the same frames/s).
+  const int threads = o.threads > 0 ? o.threads : std::max(1, omp_get_num_procs() - 1);
+  Gui gui(*window, c, o.overrides, style, threads);
   if (o.play) gui.Play();
   return gui.Run();
 }

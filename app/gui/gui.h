@@ -13,11 +13,12 @@ struct GuiOptions {
   std::string case_path;  // empty: cases/wetting.toml
   int width = 1280, height = 720;
   bool fullscreen = false;
-  bool play = false;  // start playing rather than paused
+  bool play = false;                // start playing rather than paused
   std::string style = "particles";  // render/view.h
   std::vector<std::string> overrides;
   std::string session;  // a script: run it in the window
   std::string out = "out/session";
+  int threads = 0;  // the engine's; 0: all cores but one (at least one), the window drawing on it
 };
 
 // 0 on quit; 1 on bad input, or when there is no display (the message names droplab session);

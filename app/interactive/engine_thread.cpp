@@ -1,5 +1,7 @@
 #include "app/interactive/engine_thread.h"
 
+#include <omp.h>
+
 #include <chrono>
 #include <limits>
 #include <stdexcept>
@@ -12,13 +14,16 @@ using Clock = std::chrono::steady_clock;
 }
 
 EngineThread::EngineThread(Params params, bool start_paused, bool publish_while_running,
-                           std::chrono::milliseconds publish_every)
+                           std::chrono::milliseconds publish_every,
+                           std::chrono::milliseconds measure_every, int threads)
     : solver_(std::make_unique<Solver>(params)),
       driver_(*solver_, 0),
       params_copy_(params),
       paused_(start_paused),
       publish_while_running_(publish_while_running),
-      publish_every_(publish_every) {
+      publish_every_(publish_every),
+      measure_every_(measure_every),
+      threads_(threads) {
   latest_ = TakeSnapshot(*solver_);
   status_.paused = paused_;
   thread_ = std::thread([this] { Loop(); });
@@ -104,15 +109,21 @@ void EngineThread::Publish(bool force) {
   const auto now = Clock::now();
   if (!force && now - last_publish_ < publish_every_) return;
   last_publish_ = now;
+  const bool measure = force || now - last_measure_ >= measure_every_;
   Snapshot snap = TakeSnapshot(*solver_);  // copied outside the lock, swapped in under it
-  Diagnostics d = Measure(*solver_);
+  Diagnostics d;
+  if (measure) {
+    d = Measure(*solver_);
+    last_measure_ = now;
+  }
   std::lock_guard lock(mutex_);
   latest_ = std::move(snap);
-  status_.diagnostics = std::move(d);
+  if (measure) status_.diagnostics = std::move(d);
   params_copy_ = solver_->params();
 }
 
 void EngineThread::Loop() {
+  if (threads_ > 0) omp_set_num_threads(threads_);
   auto window_start = Clock::now();
   std::int64_t window_steps = 0;
   for (;;) {

@@ -37,7 +37,7 @@ struct EngineStatus {
   bool paused = false;
   double steps_per_second = 0;
   std::string error;        // set once the run blew up; the engine then pauses
-  Diagnostics diagnostics;  // measured when the snapshot was published
+  Diagnostics diagnostics;  // measured when a snapshot was published (the latest, or one before)
 };
 
 class EngineThread {
@@ -45,9 +45,15 @@ class EngineThread {
   // Starts paused or running; it pauses by itself at time.end. With `publish_while_running`
   // off, snapshots are published only when the engine pauses or single-steps (a lock-step
   // caller needs no more, and the measuring costs a few ms); on, at most every
-  // `publish_every` of wall time.
+  // `publish_every` of wall time, with the diagnostics measured anew at most every
+  // `measure_every` while running (a snapshot is a copy; measuring fits the interface on a
+  // grid, which at 30 a second took a quarter of the engine's time). A pause or a single step
+  // publishes both. `threads`: the solver's OpenMP threads, set in the engine's own thread
+  // (OpenMP keeps the count per thread); 0 leaves OpenMP's default.
   EngineThread(Params params, bool start_paused, bool publish_while_running = true,
-               std::chrono::milliseconds publish_every = std::chrono::milliseconds(10));
+               std::chrono::milliseconds publish_every = std::chrono::milliseconds(10),
+               std::chrono::milliseconds measure_every = std::chrono::milliseconds(0),
+               int threads = 0);
   ~EngineThread();  // stops and joins
 
   // Throws std::invalid_argument for a kSet of a key without a live setter.
@@ -79,9 +85,10 @@ class EngineThread {
   int pending_steps_ = 0;
   bool republish_ = true;
   bool publish_while_running_;  // the snapshot and status lag the solver: publish before idling
-  std::chrono::milliseconds publish_every_;
+  std::chrono::milliseconds publish_every_, measure_every_;
+  int threads_;
   std::optional<double> run_until_;
-  std::chrono::steady_clock::time_point last_publish_{};
+  std::chrono::steady_clock::time_point last_publish_{}, last_measure_{};
   std::thread thread_;
 };
 
