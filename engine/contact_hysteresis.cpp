@@ -12,7 +12,7 @@ std::vector<ContactLine> ApplyHysteresis(const Params& p, const std::vector<int>
   held.clear();
   const int nf = s.n_fluid;
   std::array<bool, 4> windows{};
-  for (int side = 0; side < 4; ++side) windows[side] = p.walls[side].HasWindow();
+  for (int side = 0; side < 4; ++side) windows[side] = p.LinesOn(side);
   std::vector<ContactLine> lines = FindContactLinesOn(p, contact, s, windows);
   for (ContactLine& line : lines) {
     const WallSpec& w = p.walls[line.side];

@@ -80,7 +80,7 @@ double InterfacePull(const Params& p, const ContactLine& line, const State& s) {
 std::vector<ContactLine> FindForcedContactLines(const Params& p, const std::vector<int>& contact,
                                                 State& s) {
   std::array<bool, 4> walls{};
-  for (int side = 0; side < 4; ++side) walls[side] = p.walls[side].present;
+  for (int side = 0; side < 4; ++side) walls[side] = p.LinesOn(side);
   std::vector<ContactLine> lines = FindContactLinesOn(p, contact, s, walls);
   // Only where the interface meets the wall: particles with a reliable normal but no 0.5 level
   // among them (the colour's small ripple in a box's corner) are no line, and a Young force on

@@ -211,6 +211,13 @@ struct Params {
     }
     return false;
   }
+  // Whether contact lines are found on this wall and set the angles of its particles near
+  // them: every wall under the contact-line force, the walls with a window under the angle
+  // model.
+  bool LinesOn(int side) const {
+    return walls[side].present &&
+           (contact_model == ContactModel::kForce || walls[side].HasWindow());
+  }
   bool AnyWindow() const {
     for (const WallSpec& w : walls)
       if (w.HasWindow()) return true;

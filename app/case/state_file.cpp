@@ -178,19 +178,15 @@ State ReadState(std::istream& in, const std::string& path, const Params& p) {
   s.wall_sin = walls.wall_sin;
   s.wall_probe = walls.wall_probe;
   s.wall_side = walls.wall_side;
-  // Only on the walls whose contact lines this case measures (every wall under the force
-  // model, the walls with a window under the angle model): there the lines set the angles
-  // afresh at every step, and the stored ones are what the first step's wall colour reads.
-  // Elsewhere the wall keeps the case's static angle (a restart into a case without lines).
-  const auto ruled_by_lines = [&](int side) {
-    if (side < 0) return false;
-    return p.contact_model == ContactModel::kForce || p.walls[side].HasWindow();
-  };
+  // Only on the walls whose contact lines this case measures (Params::LinesOn): there the
+  // lines set the angles afresh at every step, and the stored ones are what the first step's
+  // wall colour reads. Elsewhere the wall keeps the case's static angle (a restart into a case
+  // without lines).
   for (const WallAngle& a : wall_angles) {
     if (a.k >= walls.n_wall())
       throw InputError(a.where + "no wall particle " + std::to_string(a.k) +
                        " in the case (it has " + std::to_string(walls.n_wall()) + ")");
-    if (!ruled_by_lines(s.wall_side[a.k])) continue;
+    if (s.wall_side[a.k] < 0 || !p.LinesOn(s.wall_side[a.k])) continue;
     s.wall_cos[a.k] = a.cos;
     s.wall_sin[a.k] = a.sin;
   }
