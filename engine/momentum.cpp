@@ -17,8 +17,7 @@ inline double Pow7(double x) {
 }  // namespace
 
 void Continuity(const PairList& pairs, State& s) {
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < s.n_fluid; ++i) {
+  ForEachParticle(pairs, 0, s.n_fluid, [&](int i) {
     const Vec2 v_i = s.vel[i];
     double drho = 0;
     for (int k = pairs.begin(i); k < pairs.end(i); ++k) {
@@ -28,7 +27,7 @@ void Continuity(const PairList& pairs, State& s) {
       drho += v_ij.dot(g);
     }
     s.drho[i] = s.mass[i] * drho;
-  }
+  });
 }
 
 void EquationOfState(const Params& p, State& s) {
@@ -85,8 +84,7 @@ void Momentum(const Params& p, const CubicSpline2D& kernel, const PairList& pair
   std::vector<Vec2> body(p.phases.size());
   for (size_t k = 0; k < body.size(); ++k)
     body[k] = p.BodyAcceleration(static_cast<int>(k), s.time);
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < s.n_fluid; ++i) {
+  ForEachParticle(pairs, 0, s.n_fluid, [&](int i) {
     const MomentumSide* side = sides.data() + static_cast<size_t>(s.phase[i]) * n;
     const double rho_i = s.rho[i], P_i = s.pressure[i], mu_i = side[i].viscosity;
     const double R_i = side[i].stress;
@@ -105,7 +103,7 @@ void Momentum(const Params& p, const CubicSpline2D& kernel, const PairList& pair
            (v_i - s.vel[j]);
     }
     s.accel[i] = a + s.accel_surface[i] + body[s.phase[i]] - damping * v_i;
-  }
+  });
 }
 
 }  // namespace droplab

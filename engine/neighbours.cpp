@@ -93,11 +93,20 @@ void NeighbourList::Rebuild(const State& s) {
     const int threads = omp_get_num_threads(), t = omp_get_thread_num();
 #pragma omp single
     thread_cand_.resize(threads);
-    std::vector<int>& buf = thread_cand_[t];
+    // Moved out of the shared vector while it fills: the vectors' ends sit side by side there,
+    // and two threads pushing onto them would share that cache line at every candidate.
+    std::vector<int> buf = std::move(thread_cand_[t]);
     buf.clear();
-    // The static schedule's split: the first n % threads threads take one more.
-    const int base = n / threads, extra = n % threads;
-    const int lo = t * base + std::min(t, extra), hi = lo + base + (t < extra ? 1 : 0);
+    // Shared by the last build's candidate counts, which change little from one build to the
+    // next; evenly at the first.
+    int lo, hi;
+    if (last_counts_.size() == static_cast<size_t>(n) + 1) {
+      const ThreadShare r = ShareByWeight(last_counts_.data(), 0, n, t, threads);
+      lo = r.lo, hi = r.hi;
+    } else {
+      const int base = n / threads, extra = n % threads;
+      lo = t * base + std::min(t, extra), hi = lo + base + (t < extra ? 1 : 0);
+    }
     for (int i = lo; i < hi; ++i) {
       const size_t first = buf.size();
       grid_.ForEachWithin(s.pos, s.pos[i], reach, [&](int j, const Vec2&, double) {
@@ -115,7 +124,9 @@ void NeighbourList::Rebuild(const State& s) {
       cand_.resize(cand_offset_[n]);
     }
     std::copy(buf.begin(), buf.end(), cand_.begin() + cand_offset_[lo]);
+    thread_cand_[t] = std::move(buf);
   }
+  last_counts_ = cand_offset_;
   built_at_ = s.pos;
   ++rebuilds_;
 }
@@ -140,6 +151,17 @@ void NeighbourList::BuildWallTails(const State& s, const CubicSpline2D& kernel) 
     }
     tail_offset_.push_back(static_cast<int>(tail_j_.size()));
   }
+  // BuildPairs's work per particle, its threads' shares: the kernel on its candidates among the
+  // fluid (every candidate of a fluid particle) and the copy of a wall particle's pairs with
+  // other walls, a pair of either the same (counting a copied pair a quarter left the thread
+  // with the walls 1.6 times as long as the other on the wetting case).
+  pair_work_.resize(s.size() + 1);
+  pair_work_[0] = 0;
+  for (int i = 0; i < s.size(); ++i) {
+    const int kernel = (i < nf ? cand_offset_[i + 1] : wall_cand_begin_[i - nf]) - cand_offset_[i];
+    const int copied = i < nf ? 0 : tail_offset_[i - nf + 1] - tail_offset_[i - nf];
+    pair_work_[i + 1] = pair_work_[i] + kernel + copied;
+  }
   tail_f_.resize(tail_w_.size());
   kernel.WAndGradFactors(static_cast<int>(tail_w_.size()), tail_w_.data(), tail_w_.data(),
                          tail_f_.data());
@@ -160,33 +182,37 @@ void NeighbourList::BuildPairs(const State& s, const CubicSpline2D& kernel, Pair
   int* pcount = pairs.count.data();
   const PeriodicBox& box = grid_.box();
   const int nf = s.n_fluid;
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) {
-    int k = cand_offset[i];
-    const Vec2 xi = pos[i];
-    const int last = i < nf ? cand_offset[i + 1] : wall_cand_begin_[i - nf];
-    for (int c = cand_offset[i]; c < last; ++c) {
-      const int j = cand[c];
-      const Vec2 d = kPeriodic ? box.Separation(xi, pos[j]) : Vec2(xi - pos[j]);
-      const double r2 = d.squaredNorm();
-      // Written whatever r is, and kept by moving on: a third of the candidates lie beyond the
-      // support, in no order a branch predictor could follow.
-      pj[k] = j;
-      pw[k] = r2;
-      k += r2 < support2;
+#pragma omp parallel
+  {
+    const ThreadShare r =
+        ShareByWeight(pair_work_.data(), 0, n, omp_get_thread_num(), omp_get_num_threads());
+    for (int i = r.lo; i < r.hi; ++i) {
+      int k = cand_offset[i];
+      const Vec2 xi = pos[i];
+      const int last = i < nf ? cand_offset[i + 1] : wall_cand_begin_[i - nf];
+      for (int c = cand_offset[i]; c < last; ++c) {
+        const int j = cand[c];
+        const Vec2 d = kPeriodic ? box.Separation(xi, pos[j]) : Vec2(xi - pos[j]);
+        const double r2 = d.squaredNorm();
+        // Written whatever r is, and kept by moving on: a third of the candidates lie beyond the
+        // support, in no order a branch predictor could follow.
+        pj[k] = j;
+        pw[k] = r2;
+        k += r2 < support2;
+      }
+      const int first = cand_offset[i], count = k - first;
+      // The kernel in a second, branch-free loop over the kept pairs, four at a time: sqrt and
+      // division are most of the neighbour stage.
+      kernel.WAndGradFactors(count, pw + first, pw + first, pf + first);
+      if (i >= nf) {
+        const int t0 = tail_offset_[i - nf], t1 = tail_offset_[i - nf + 1];
+        std::copy(tail_j_.data() + t0, tail_j_.data() + t1, pj + k);
+        std::copy(tail_w_.data() + t0, tail_w_.data() + t1, pw + k);
+        std::copy(tail_f_.data() + t0, tail_f_.data() + t1, pf + k);
+        k += t1 - t0;
+      }
+      pcount[i] = k - first;
     }
-    const int first = cand_offset[i], count = k - first;
-    // The kernel in a second, branch-free loop over the kept pairs, four at a time: sqrt and
-    // division are most of the neighbour stage.
-    kernel.WAndGradFactors(count, pw + first, pw + first, pf + first);
-    if (i >= nf) {
-      const int t0 = tail_offset_[i - nf], t1 = tail_offset_[i - nf + 1];
-      std::copy(tail_j_.data() + t0, tail_j_.data() + t1, pj + k);
-      std::copy(tail_w_.data() + t0, tail_w_.data() + t1, pw + k);
-      std::copy(tail_f_.data() + t0, tail_f_.data() + t1, pf + k);
-      k += t1 - t0;
-    }
-    pcount[i] = k - first;
   }
 }
 
@@ -206,10 +232,10 @@ bool NeighbourList::Update(const State& s, const CubicSpline2D& kernel, PairList
   }
 
   const int n = s.size();
-  if (stale || pairs.offset.size() != static_cast<size_t>(n)) {
+  if (stale || pairs.offset.size() != static_cast<size_t>(n) + 1) {
     // Pairs live in the candidates' slots: the layout changes only with the candidates.
     const size_t total = cand_.size();
-    pairs.offset.assign(cand_offset_.begin(), cand_offset_.end() - 1);
+    pairs.offset = cand_offset_;
     pairs.count.resize(n);
     pairs.j.resize(total);
     pairs.w.resize(total);

@@ -10,6 +10,8 @@
 //    are and copied in every step.
 // Each particle sums its own list in that order, so results depend neither on the number of
 // threads nor on when the candidates were last rebuilt.
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -52,7 +54,9 @@ class PeriodicBox {
 // Twenty bytes a pair instead of forty-four, which every pass reads: at the paper's resolution
 // the pairs fill several megabytes, more than a core's cache.
 struct PairList {
-  std::vector<int> offset;  // pairs of particle i are [offset[i], offset[i] + count[i])
+  // Pairs of particle i are [offset[i], offset[i] + count[i]); offset[i + 1] - offset[i] is its
+  // candidate count (n + 1 entries).
+  std::vector<int> offset;
   std::vector<int> count;
   std::vector<int> j;
   std::vector<double> w;  // W_ij
@@ -62,6 +66,38 @@ struct PairList {
   int end(int i) const { return offset[i] + count[i]; }
   Vec2 xij(const State& s, int i, int k) const { return box.Separation(s.pos[i], s.pos[j[k]]); }
 };
+
+// Thread t's share [lo, hi) of the items [first, last) when `threads` threads share them by
+// weight, prefix[i + 1] - prefix[i] the weight of item i: contiguous and in order, each
+// thread about the same total weight.
+struct ThreadShare {
+  int lo, hi;
+};
+inline ThreadShare ShareByWeight(const int* prefix, int first, int last, int t, int threads) {
+  const long long base = prefix[first], total = prefix[last] - base;
+  const auto start = [&](int k) {
+    if (k <= 0) return first;
+    if (k >= threads) return last;
+    const long long target = base + total * k / threads;
+    return static_cast<int>(std::lower_bound(prefix + first, prefix + last, target) - prefix);
+  };
+  return {start(t), start(t + 1)};
+}
+
+// Calls f(i) for every particle i in [first, last), shared among the threads by candidate
+// count: a particle's work in a pair loop is its pair count, and the static schedule's equal
+// counts of particles left one thread waiting for the other (the wall particles, whose pairs
+// with each other are copied, and the fluid's edges have fewer). Each particle is still summed
+// by one thread in its own order, so the bytes do not depend on the share.
+template <class F>
+void ForEachParticle(const PairList& pairs, int first, int last, F&& f) {
+#pragma omp parallel
+  {
+    const ThreadShare r = ShareByWeight(pairs.offset.data(), first, last, omp_get_thread_num(),
+                                        omp_get_num_threads());
+    for (int i = r.lo; i < r.hi; ++i) f(i);
+  }
+}
 
 class CellGrid {
  public:
@@ -132,8 +168,8 @@ class CellGrid {
   int nx_, ny_;
   friend class NeighbourList;
   double cell_w_, cell_h_;
-  std::vector<int> cell_start_;   // ncells + 1
-  std::vector<int> cell_items_;   // particle indices grouped by cell, ascending inside a cell
+  std::vector<int> cell_start_;  // ncells + 1
+  std::vector<int> cell_items_;  // particle indices grouped by cell, ascending inside a cell
   std::vector<int> particle_cell_;
 };
 
@@ -237,6 +273,8 @@ class NeighbourList {
   // particle's, so they end an ascending list), and its pairs with other walls, j, W, dW/dr / r.
   std::vector<int> wall_cand_begin_, tail_offset_, tail_j_;
   std::vector<double> tail_w_, tail_f_;
+  std::vector<int> last_counts_;  // cand_offset_ of the last build: Rebuild's thread shares
+  std::vector<int> pair_work_;    // prefix of BuildPairs's work per particle
   std::vector<Vec2> built_at_;
   std::vector<std::vector<int>> thread_cand_;  // Rebuild's buffers, one a thread, kept warm
   long long rebuilds_ = 0;

@@ -7,15 +7,14 @@ namespace droplab {
 void SmoothColour(const CubicSpline2D& kernel, const PairList& pairs, State& s) {
   const int n = s.size();
   const double w0 = kernel.W(0.0);
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) {
+  ForEachParticle(pairs, 0, n, [&](int i) {
     double c = s.volume[i] * s.colour[i] * w0;
     for (int k = pairs.begin(i); k < pairs.end(i); ++k) {
       const int j = pairs.j[k];
       c += s.volume[j] * s.colour[j] * pairs.w[k];
     }
     s.cbar[i] = c;
-  }
+  });
 }
 
 void ColourNormals(const Params& p, const PairList& pairs, State& s) {
@@ -23,8 +22,7 @@ void ColourNormals(const Params& p, const PairList& pairs, State& s) {
   const bool walls = p.curvature_from_walls || p.surface_force == SurfaceForceKind::kStress;
   const int n = walls ? s.size() : s.n_fluid;
   const double threshold = 0.01 / p.h();
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) {
+  ForEachParticle(pairs, 0, n, [&](int i) {
     Mat2 M = Mat2::Zero();
     Vec2 b = Vec2::Zero();
     for (int k = pairs.begin(i); k < pairs.end(i); ++k) {
@@ -40,7 +38,7 @@ void ColourNormals(const Params& p, const PairList& pairs, State& s) {
     s.normal[i] = g;
     s.reliable[i] = mag > threshold;
     s.unit_normal[i] = s.reliable[i] ? Vec2(g / mag) : Vec2::Zero();
-  }
+  });
 }
 
 void Curvature(const PairList& pairs, bool from_walls, State& s) {
@@ -75,8 +73,7 @@ void SurfaceStressForce(const Params& p, const PairList& pairs, State& s,
     stress[i] = m > 0 ? Mat2(p.sigma * (0.5 * m * Mat2::Identity() - g * g.transpose() / m))
                       : Mat2(Mat2::Zero());
   }
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < s.n_fluid; ++i) {
+  ForEachParticle(pairs, 0, s.n_fluid, [&](int i) {
     Vec2 f = Vec2::Zero();
     for (int k = pairs.begin(i); k < pairs.end(i); ++k) {
       const int j = pairs.j[k];
@@ -84,7 +81,7 @@ void SurfaceStressForce(const Params& p, const PairList& pairs, State& s,
       f += s.volume[j] * ((stress[i] + stress[j]) * g);
     }
     s.accel_surface[i] = f / s.rho[i];
-  }
+  });
 }
 
 void SurfaceForce(const Params& p, State& s) {

@@ -16,8 +16,7 @@ void ExtrapolateWalls(const Params& p, const PairList& pairs, State& s) {
   const Vec2 g = p.GravityAt(s.time);
   for (size_t k = 0; k < body_share.size(); ++k)
     body_share[k] = 1.0 - rho_ref / p.phases[k].rest_density;
-#pragma omp parallel for schedule(static)
-  for (int i = s.n_fluid; i < n; ++i) {
+  ForEachParticle(pairs, s.n_fluid, n, [&](int i) {
     double sum_w = 0, sum_pw = 0;
     Vec2 sum_rx = Vec2::Zero(), sum_v = Vec2::Zero();
     for (int k = pairs.begin(i); k < pairs.end(i); ++k) {
@@ -37,7 +36,7 @@ void ExtrapolateWalls(const Params& p, const PairList& pairs, State& s) {
       s.vel[i] = Vec2::Zero();
     }
     s.rho[i] = std::pow(std::max(1.0 + s.pressure[i] / B, 1e-3), 1.0 / 7.0);
-  }
+  });
 }
 
 }  // namespace droplab
