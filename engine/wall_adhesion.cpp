@@ -118,9 +118,18 @@ void AssignWallColour(const Params& p, const CubicSpline2D& kernel, const Neighb
     double c;
     if (!std::isnan(readings.points[2 * k].x())) {
       const double a = main_fraction_at(2 * k);
-      const double b = main_fraction_at(2 * k + 1);
-      const double known_a = a >= 0 ? a : straight(), known_b = b >= 0 ? b : straight();
-      c = s.wall_cos[k] > 0 ? std::max(known_a, known_b) : std::min(known_a, known_b);
+      const double known_a = a >= 0 ? a : straight();
+      // The more main of the two readings under theta < 90, the less main over it: a first
+      // reading of 1 (of 0) is the answer whatever the second, which then is not fitted (the
+      // tank's walls read pure water below its level). Readings lie in [0, 1], and -1 (no
+      // fluid) becomes 0 below.
+      if (known_a == (s.wall_cos[k] > 0 ? 1.0 : 0.0)) {
+        c = known_a;
+      } else {
+        const double b = main_fraction_at(2 * k + 1);
+        const double known_b = b >= 0 ? b : straight();
+        c = s.wall_cos[k] > 0 ? std::max(known_a, known_b) : std::min(known_a, known_b);
+      }
     } else {
       c = straight();
     }
