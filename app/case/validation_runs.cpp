@@ -364,6 +364,14 @@ const std::vector<ValidationRun>& ValidationRuns() {
     ValidationRun fine = at_twice_resolution(FindIn(r, "wetting_60_friction_force"), "2.5e-6");
     fine.name = "wetting_60_friction_fine_force";  // as the other force rows at that resolution
     r.push_back(fine);
+    // The drop pressed at Bo = 2 at half the paper's dx under both models (two minutes each): at
+    // the paper's dx the puddle's edge, curvature sqrt(b) = 2.4e4 / m, turns by 0.59 in
+    // cos(theta) between the wall and the force model's cut 2h + 2 dx above it.
+    for (const char* name : {"wetting_60_bond_2", "wetting_60_bond_2_force"}) {
+      ValidationRun run = at_twice_resolution(FindIn(r, name), "2.5e-6");
+      if (run.name.ends_with("_force_fine")) run.name = "wetting_60_bond_2_fine_force";
+      r.push_back(run);
+    }
     return r;
   }();
   return runs;
