@@ -1,7 +1,8 @@
 # The commands of the droplab program (main.cpp, built in app/): a library so that the tests
 # call them in-process.
 add_library(droplab_cli STATIC command_line.cpp record_command.cpp compare_command.cpp
-  check_command.cpp validate_command.cpp plot_command.cpp sweep_command.cpp
+  check_command.cpp validate_command.cpp plot_command.cpp sweep_command.cpp sweep_collect.cpp
+  sweep_local.cpp sweep_slurm.cpp
   sweep_plots.cpp)
 target_include_directories(droplab_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(droplab_cli PRIVATE CLI11::CLI11 PUBLIC droplab_interactive droplab_case droplab_engine
