@@ -12,7 +12,7 @@
 #   time to answer           three runs on 1 and 2 threads, by this commit and by the commit
 #                            before the speed work (07953e6, built once under out/speed-base)
 #   hysteresis thresholds    scripts/bisect-threshold.sh on cases/incline.toml (gravity) and
-#                            cases/shear_hysteresis.toml (peak speed)
+#                            cases/shear_hysteresis.toml (peak speed), both contact models
 #   studies                  cases/studies/*.sh with --jobs 2, and their figures
 #   case-file keys           build/app/droplab keys
 # Each table is replaced between its <!-- NAME:begin --> and <!-- NAME:end --> markers.
@@ -259,27 +259,50 @@ scripts/bisect-threshold.sh "$h/incline" cases/incline.toml gravity.x "$low" "$h
   "$h/floor_60/state.csv" 1e-3 | tee "$h/incline.txt"
 incline_s=$(( $(date +%s) - t0 ))
 read -r _ g_lo g_hi < <(grep '^bracket' "$h/incline.txt")
+t0=$(date +%s)
+build/app/droplab run cases/wetting.toml --set damping.rate=1e4 --set surface.contact_model=force \
+  --out "$h/floor_60_force" --quiet > /dev/null
+scripts/bisect-threshold.sh "$h/incline_force" cases/incline.toml gravity.x \
+  "$(awk -v g="$g_star" 'BEGIN { printf "%.6g", 0.9 * g }')" \
+  "$(awk -v g="$g_star" 'BEGIN { printf "%.6g", 1.1 * g }')" 1.05 "$h/floor_60_force/state.csv" \
+  2e-3 --set surface.contact_model=force --set damping.until=0.6e-3 | tee "$h/incline_force.txt"
+incline_force_s=$(( $(date +%s) - t0 ))
+read -r _ gf_lo gf_hi < <(grep '^bracket' "$h/incline_force.txt")
+# The shear drive's trials run 1.4 ms, long enough for the flow to reach the drop and for the
+# drop to stop or slide on (README, Contact lines); the formula is the lubrication estimate.
+u_star=$(scripts/shear-drag-estimate.py cases/shear_hysteresis.toml | sed -n 's/^U\* = \([0-9.]*\) m\/s.*/\1/p')
 build/app/droplab run cases/shear_hysteresis.toml --set time.end=0.265e-3 --out "$h/shear_start" --quiet > /dev/null
 t0=$(date +%s)
-scripts/bisect-threshold.sh "$h/shear" cases/shear_hysteresis.toml events.0.peak_speed 0.1 1.32 1.1 \
-  "$h/shear_start/state.csv" 0.135e-3 | tee "$h/shear.txt"
+scripts/bisect-threshold.sh "$h/shear" cases/shear_hysteresis.toml events.0.peak_speed 0.3 1.32 1.1 \
+  "$h/shear_start/state.csv" 1.4e-3 | tee "$h/shear.txt"
 shear_s=$(( $(date +%s) - t0 ))
 read -r _ v_lo v_hi < <(grep '^bracket' "$h/shear.txt")
+t0=$(date +%s)
+build/app/droplab run cases/shear_hysteresis.toml --set time.end=0.265e-3 \
+  --set surface.contact_model=force --out "$h/shear_start_force" --quiet > /dev/null
+scripts/bisect-threshold.sh "$h/shear_force" cases/shear_hysteresis.toml events.0.peak_speed 0.6 \
+  1.32 1.1 "$h/shear_start_force/state.csv" 1.4e-3 --set surface.contact_model=force |
+  tee "$h/shear_force.txt"
+shear_force_s=$(( $(date +%s) - t0 ))
+read -r _ vf_lo vf_hi < <(grep '^bracket' "$h/shear_force.txt")
 {
   echo "Measured on $machine, $(date -u +%Y-%m-%d), by \`scripts/update-tables.sh\`"
   echo "(\`scripts/bisect-threshold.sh\`: each trial restarts the settled drop with one value and"
   echo "counts as sliding when both contact points moved more than half a spacing over its last"
-  echo "40 %)."
+  echo "40 %). The shear drive's formula is the lubrication estimate of"
+  echo "\`scripts/shear-drag-estimate.py\` (README, Contact lines)."
   echo
-  echo "| threshold | formula | bracket (sliding above) | bracket / formula | trials | wall time (s) |"
-  echo "| --- | --- | --- | --- | --- | --- |"
-  echo "| incline, \`cases/incline.toml\`, window [40, 70] deg, 1 ms a trial: gravity.x (m/s^2) | $g_star | $g_lo to $g_hi | $(ratio_of "$g_lo" "$g_star") to $(ratio_of "$g_hi" "$g_star") | $(grep -c ' = ' "$h/incline.txt") | $incline_s |"
-  echo "| shear drive, \`cases/shear_hysteresis.toml\`, window [50, 70] deg, from 0.265 to 0.4 ms: peak speed (m/s) | | $v_lo to $v_hi | | $(grep -c ' = ' "$h/shear.txt") | $shear_s |"
+  echo "| threshold | model | formula | bracket (sliding above) | bracket / formula | trials | wall time (s) |"
+  echo "| --- | --- | --- | --- | --- | --- | --- |"
+  echo "| incline, \`cases/incline.toml\`, window [40, 70] deg, 1 ms a trial: gravity.x (m/s^2) | angle | $g_star | $g_lo to $g_hi | $(ratio_of "$g_lo" "$g_star") to $(ratio_of "$g_hi" "$g_star") | $(grep -c ' = ' "$h/incline.txt") | $incline_s |"
+  echo "| incline, window [40, 70] deg, 2 ms a trial, undamped: gravity.x (m/s^2) | force | $g_star | $gf_lo to $gf_hi | $(ratio_of "$gf_lo" "$g_star") to $(ratio_of "$gf_hi" "$g_star") | $(grep -c ' = ' "$h/incline_force.txt") | $incline_force_s |"
+  echo "| shear drive, \`cases/shear_hysteresis.toml\`, window [50, 70] deg, from 0.265 ms, 1.4 ms a trial: peak speed (m/s) | angle | $u_star | $v_lo to $v_hi | $(ratio_of "$v_lo" "$u_star") to $(ratio_of "$v_hi" "$u_star") | $(grep -c ' = ' "$h/shear.txt") | $shear_s |"
+  echo "| shear drive, the same | force | $u_star | $vf_lo to $vf_hi | $(ratio_of "$vf_lo" "$u_star") to $(ratio_of "$vf_hi" "$u_star") | $(grep -c ' = ' "$h/shear_force.txt") | $shear_force_s |"
   echo
-  echo "The trials, as the script printed them:"
+  echo "The trials, as the script printed them (in the table's order):"
   echo
   echo '```'
-  cat "$h/incline.txt" "$h/shear.txt"
+  cat "$h/incline.txt" "$h/incline_force.txt" "$h/shear.txt" "$h/shear_force.txt"
   echo '```'
 } | replace README.md hysteresis
 fi
