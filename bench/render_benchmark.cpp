@@ -9,6 +9,7 @@
 
 #include "app/case/case_file.h"
 #include "engine/snapshot.h"
+#include "engine/solver.h"
 #include "render/frame_renderer.h"
 #include "video/mp4_writer.h"
 

@@ -1,5 +1,7 @@
 #include "snapshot.h"
 
+#include "solver.h"
+
 namespace droplab {
 
 Snapshot TakeSnapshot(const Solver& solver) {

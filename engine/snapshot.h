@@ -6,8 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "params.h"
-#include "solver.h"
+#include "vec.h"
 
 namespace droplab {
 
@@ -30,6 +29,7 @@ struct Snapshot {
   int size() const { return static_cast<int>(pos.size()); }
 };
 
+class Solver;
 Snapshot TakeSnapshot(const Solver& solver);
 
 }  // namespace droplab
