@@ -2,6 +2,7 @@
 // A read-only copy of what a renderer or a file writer needs of the state: taking one costs a
 // copy of a few arrays, so the solver stops only for that long. Nothing here refers back to
 // the solver.
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -27,6 +28,10 @@ struct Snapshot {
       reliable;  // walls: 0 unless their normals are computed (curvature_from_walls, stress force)
 
   int size() const { return static_cast<int>(pos.size()); }
+  // The fluid particles of phase `ph` (the main phase's give the drop's area).
+  int ParticlesOfPhase(int ph) const {
+    return static_cast<int>(std::count(phase.begin(), phase.begin() + n_fluid, ph));
+  }
 };
 
 class Solver;

@@ -68,15 +68,10 @@ RunSummary StartSummary(const Case& c, const Solver& solver) {
   summary.sound_speed = p.sound_speed;
   summary.threads = omp_get_max_threads();
   summary.simd = SimdPathName(ActiveSimdPath());
-  int n_main = 0;
-  for (size_t ph = 0; ph < p.phases.size(); ++ph) {
-    int n = 0;
-    for (int i = 0; i < s.n_fluid; ++i) n += s.phase[i] == static_cast<int>(ph);
-    summary.particles.emplace_back(p.phases[ph].name, n);
-    if (static_cast<int>(ph) == p.main_phase) n_main = n;
-  }
+  for (size_t ph = 0; ph < p.phases.size(); ++ph)
+    summary.particles.emplace_back(p.phases[ph].name, s.ParticlesOfPhase(static_cast<int>(ph)));
   summary.particles.emplace_back("wall", s.n_wall());
-  summary.reference = ReferenceAnswers(p, n_main);
+  summary.reference = ReferenceAnswers(p, s.ParticlesOfPhase(p.main_phase));
   return summary;
 }
 

@@ -176,7 +176,7 @@ class Gui {
     const EngineStatus status = engine_.Status();
     engine_running_ = !status.paused;
     const Params p = engine_.CurrentParams();
-    panels_->Draw(status, ReferenceAnswers(p, MainParticles(snapshot_)));
+    panels_->Draw(status, ReferenceAnswers(p, snapshot_.ParticlesOfPhase(snapshot_.main_phase)));
     HelpPanel();
     const bool mouse_free = !io.WantCaptureMouse;
     if (mouse_free) Hover(in);
@@ -200,13 +200,6 @@ class Gui {
     }
     last_mouse_ = {in.mouse_x, in.mouse_y};
     last_left_ = in.left_down;
-  }
-
-  // The main phase's particles, whose area the drop's reference answers take.
-  static int MainParticles(const Snapshot& s) {
-    int n = 0;
-    for (int i = 0; i < s.n_fluid; ++i) n += s.phase[i] == s.main_phase;
-    return n;
   }
 
   void Resize() {

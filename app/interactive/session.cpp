@@ -246,9 +246,7 @@ class Session {
     panels_->Log("loaded " + path);
     view_.case_name = c.name;
     engine_->WaitIdle();
-    n_main_ = 0;
-    const Snapshot s = engine_->LatestSnapshot();
-    for (int i = 0; i < s.n_fluid; ++i) n_main_ += s.phase[i] == c.params.main_phase;
+    n_main_ = engine_->LatestSnapshot().ParticlesOfPhase(c.params.main_phase);
     Frame({});
     Frame({});  // auto-sized windows appear on their second frame
   }
@@ -491,7 +489,7 @@ class Session {
 
  private:
   std::string file_, out_;
-  std::vector<std::string> command_line_overrides_;  // --set, applied to every load
+  std::vector<std::string> command_line_overrides_;     // --set, applied to every load
   std::function<bool(const droplab::Frame&)> present_;  // the window's, or empty
   int line_ = 0;
   View view_;
