@@ -195,22 +195,6 @@ struct Params {
   Vec2 BodyAcceleration(int phase, double t) const {
     return GravityAt(t) * (1.0 - HydrostaticReferenceDensity() / phases[phase].rest_density);
   }
-  // The angle a caption or panel shows: the floor's where there is one, else the left wall's.
-  const WallSpec& ShownWall() const { return walls[walls[kBottom].present ? kBottom : kLeft]; }
-  double ShownContactAngle() const { return ShownWall().contact_angle_deg; }
-  // Whether the walls that exist differ in their static angle or window: the Parameters panel
-  // then gives each wall its own sliders instead of one for all.
-  bool WallsDiffer() const {
-    const WallSpec* first = nullptr;
-    for (const WallSpec& w : walls) {
-      if (!w.present) continue;
-      if (first && (w.contact_angle_deg != first->contact_angle_deg ||
-                    w.advancing() != first->advancing() || w.receding() != first->receding()))
-        return true;
-      if (!first) first = &w;
-    }
-    return false;
-  }
   // Whether contact lines are found on this wall and set the angles of its particles near
   // them: every wall under the contact-line force, the walls with a window under the angle
   // model.

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "app/case/shown_wall.h"
 #include "engine/solver.h"
 #include "engine/wall_frame.h"
 
@@ -159,7 +160,7 @@ std::vector<Key> MakeKeys() {
                           "static contact angle of every wall, through the main phase; "
                           "walls.SIDE.contact_angle overrides it for one wall",
                           nullptr);
-    angle.get = [](const Case& c, int) { return KeyValue(c.params.ShownContactAngle()); };
+    angle.get = [](const Case& c, int) { return KeyValue(ShownContactAngle(c.params)); };
     angle.set = [](Case& c, int, const KeyValue& v) {
       for (WallSpec& w : c.params.walls) w.contact_angle_deg = std::get<double>(v);
     };
@@ -169,7 +170,7 @@ std::vector<Key> MakeKeys() {
     angle.live = [](Solver& s, double v) {
       for (int side = 0; side < 4; ++side) s.SetContactAngle(side, v);
     };
-    angle.shown = [](const Params& p) { return !p.WallsDiffer(); };
+    angle.shown = [](const Params& p) { return !WallsDiffer(p); };
     add(angle);
   }
   // The hysteresis window. A slider moved past the other end, or past the static angle, takes
@@ -185,7 +186,7 @@ std::vector<Key> MakeKeys() {
             "_angle overrides it for one wall",
         nullptr);
     window.get = [advancing](const Case& c, int) {
-      const WallSpec& w = c.params.ShownWall();
+      const WallSpec& w = ShownWall(c.params);
       return KeyValue(advancing ? w.advancing() : w.receding());
     };
     window.set = [advancing](Case& c, int, const KeyValue& v) {
@@ -197,7 +198,7 @@ std::vector<Key> MakeKeys() {
     window.live = [advancing](Solver& s, double v) {
       for (int side = 0; side < 4; ++side) MoveWindowEnd(s, side, advancing, v);
     };
-    window.shown = [](const Params& p) { return !p.WallsDiffer(); };
+    window.shown = [](const Params& p) { return !WallsDiffer(p); };
     add(window);
   }
   add(WithWidget(NumberKey("surface.sigma", "N/m", N::kRequired, Positive(), "interfacial tension",
@@ -260,7 +261,7 @@ std::vector<Key> MakeKeys() {
     // surface.* ones for all.
     std::string shown_side = side;
     shown_side[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(shown_side[0])));
-    const auto this_wall = [s](const Params& p) { return p.walls[s].present && p.WallsDiffer(); };
+    const auto this_wall = [s](const Params& p) { return p.walls[s].present && WallsDiffer(p); };
     Key angle = WithDefault(
         NumberKey("walls." + side + ".contact_angle", "deg", N::kOptional, Open(0, 180),
                   "static contact angle of this wall, through the main phase",

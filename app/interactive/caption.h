@@ -3,16 +3,17 @@
 // angle (and window) when every wall has the same, else each wall's.
 #include <limits>
 
+#include "app/case/shown_wall.h"
 #include "engine/params.h"
 #include "render/view.h"
 
 namespace droplab {
 
 inline void SetCaption(View& v, const Params& p) {
-  v.contact_angle_deg = p.ShownContactAngle();
-  v.receding_deg = p.ShownWall().receding();
-  v.advancing_deg = p.ShownWall().advancing();
-  v.walls_differ = p.WallsDiffer();
+  v.contact_angle_deg = ShownContactAngle(p);
+  v.receding_deg = ShownWall(p).receding();
+  v.advancing_deg = ShownWall(p).advancing();
+  v.walls_differ = WallsDiffer(p);
   for (int side = 0; side < 4; ++side) {
     const WallSpec& w = p.walls[side];
     const double none = std::numeric_limits<double>::quiet_NaN();

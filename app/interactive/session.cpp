@@ -17,6 +17,7 @@
 
 #include "app/case/case_file.h"
 #include "app/case/run_driver.h"
+#include "app/case/shown_wall.h"
 #include "app/interactive/caption.h"
 #include "app/interactive/engine_thread.h"
 #include "app/interactive/panels.h"
@@ -294,7 +295,7 @@ class Session {
     else if (name == "step")
       v = static_cast<double>(s.step);
     else if (name == "engine.contact_angle")
-      v = p.ShownContactAngle();
+      v = ShownContactAngle(p);
     else if (name == "engine.surface_tension")
       v = p.sigma;
     else if (name == "engine.damping")
