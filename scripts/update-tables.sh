@@ -254,37 +254,35 @@ g_star=$(awk -v n="$oil" 'BEGIN { pi = atan2(0, -1); c = pi / 180
 ratio_of() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", a / b }'; }
 low=$(awk -v g="$g_star" 'BEGIN { printf "%.6g", 0.8 * g }')
 high=$(awk -v g="$g_star" 'BEGIN { printf "%.6g", 2 * g }')
-t0=$(date +%s)
-scripts/bisect-threshold.sh "$h/incline" cases/incline.toml gravity.x "$low" "$high" 1.05 \
-  "$h/floor_60/state.csv" 1e-3 | tee "$h/incline.txt"
-incline_s=$(( $(date +%s) - t0 ))
-read -r _ g_lo g_hi < <(grep '^bracket' "$h/incline.txt")
-t0=$(date +%s)
 build/app/droplab run cases/wetting.toml --set damping.rate=1e4 --set surface.contact_model=force \
   --out "$h/floor_60_force" --quiet > /dev/null
-scripts/bisect-threshold.sh "$h/incline_force" cases/incline.toml gravity.x \
-  "$(awk -v g="$g_star" 'BEGIN { printf "%.6g", 0.9 * g }')" \
+build/app/droplab run cases/shear_hysteresis.toml --set time.end=0.265e-3 --out "$h/shear_start" --quiet > /dev/null
+build/app/droplab run cases/shear_hysteresis.toml --set time.end=0.265e-3 \
+  --set surface.contact_model=force --out "$h/shear_start_force" --quiet > /dev/null
+# bisect NAME ARG...: scripts/bisect-threshold.sh ARG... into $h/NAME, its lines also in
+# $h/NAME.txt; sets lo and hi (the bracket) and seconds (the bisection's wall time).
+bisect() {
+  local name=$1 t0
+  shift
+  t0=$(date +%s)
+  scripts/bisect-threshold.sh "$h/$name" "$@" | tee "$h/$name.txt"
+  seconds=$(( $(date +%s) - t0 ))
+  read -r _ lo hi < <(grep '^bracket' "$h/$name.txt")
+}
+bisect incline cases/incline.toml gravity.x "$low" "$high" 1.05 "$h/floor_60/state.csv" 1e-3
+g_lo=$lo g_hi=$hi incline_s=$seconds
+bisect incline_force cases/incline.toml gravity.x "$(awk -v g="$g_star" 'BEGIN { printf "%.6g", 0.9 * g }')" \
   "$(awk -v g="$g_star" 'BEGIN { printf "%.6g", 1.1 * g }')" 1.05 "$h/floor_60_force/state.csv" \
-  2e-3 --set surface.contact_model=force --set damping.until=0.6e-3 | tee "$h/incline_force.txt"
-incline_force_s=$(( $(date +%s) - t0 ))
-read -r _ gf_lo gf_hi < <(grep '^bracket' "$h/incline_force.txt")
+  2e-3 --set surface.contact_model=force --set damping.until=0.6e-3
+gf_lo=$lo gf_hi=$hi incline_force_s=$seconds
 # The shear drive's trials run 1.4 ms, long enough for the flow to reach the drop and for the
 # drop to stop or slide on (README, Contact lines); the formula is the lubrication estimate.
 u_star=$(scripts/shear-drag-estimate.py cases/shear_hysteresis.toml | sed -n 's/^U\* = \([0-9.]*\) m\/s.*/\1/p')
-build/app/droplab run cases/shear_hysteresis.toml --set time.end=0.265e-3 --out "$h/shear_start" --quiet > /dev/null
-t0=$(date +%s)
-scripts/bisect-threshold.sh "$h/shear" cases/shear_hysteresis.toml events.0.peak_speed 0.3 1.32 1.1 \
-  "$h/shear_start/state.csv" 1.4e-3 | tee "$h/shear.txt"
-shear_s=$(( $(date +%s) - t0 ))
-read -r _ v_lo v_hi < <(grep '^bracket' "$h/shear.txt")
-t0=$(date +%s)
-build/app/droplab run cases/shear_hysteresis.toml --set time.end=0.265e-3 \
-  --set surface.contact_model=force --out "$h/shear_start_force" --quiet > /dev/null
-scripts/bisect-threshold.sh "$h/shear_force" cases/shear_hysteresis.toml events.0.peak_speed 0.6 \
-  1.32 1.1 "$h/shear_start_force/state.csv" 1.4e-3 --set surface.contact_model=force |
-  tee "$h/shear_force.txt"
-shear_force_s=$(( $(date +%s) - t0 ))
-read -r _ vf_lo vf_hi < <(grep '^bracket' "$h/shear_force.txt")
+bisect shear cases/shear_hysteresis.toml events.0.peak_speed 0.3 1.32 1.1 "$h/shear_start/state.csv" 1.4e-3
+v_lo=$lo v_hi=$hi shear_s=$seconds
+bisect shear_force cases/shear_hysteresis.toml events.0.peak_speed 0.6 1.32 1.1 \
+  "$h/shear_start_force/state.csv" 1.4e-3 --set surface.contact_model=force
+vf_lo=$lo vf_hi=$hi shear_force_s=$seconds
 {
   echo "Measured on $machine, $(date -u +%Y-%m-%d), by \`scripts/update-tables.sh\`"
   echo "(\`scripts/bisect-threshold.sh\`: each trial restarts the settled drop with one value and"
