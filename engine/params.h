@@ -141,16 +141,13 @@ struct Params {
   double damping_rate = 0;  // 1/s; a drag -rate * v that speeds the approach to equilibrium
   double damping_until = std::numeric_limits<double>::infinity();  // s; acts while t < until
 
-  double t_end = 0;
-  double output_interval = 0;
   double acoustic_cfl = 0.4;  // C in the acoustic step limit C h / (c0 + max|v|), time_step.h
   std::vector<FillRegion> fills;
   std::vector<ShearEvent> events;
 
   DiagnosticsKind diagnostics = DiagnosticsKind::kNone;
-  Side diagnostics_wall = kBottom;    // the wall a drop's diagnostics are measured along
-  double meniscus_level = 0;          // initial interface height for the meniscus diagnostics, m
-  double equilibrium_fraction = 0.2;  // the last part of the run averaged as "equilibrium"
+  Side diagnostics_wall = kBottom;  // the wall a drop's diagnostics are measured along
+  double meniscus_level = 0;        // initial interface height for the meniscus diagnostics, m
 
   double h() const { return h_over_dx * dx; }
   // A side with no wall and not on a periodic axis: a free surface bounds the fluid there.

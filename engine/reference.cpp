@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <numbers>
 
 #include "drop_mode.h"
@@ -23,7 +24,8 @@ bool StartsAsEllipse(const Params& p) {
 
 double PressingCurvature(const Params& p) {
   const WallFrame f = FrameOf(p, p.diagnostics_wall);
-  const double towards_wall = -f.inward * p.GravityAt(p.t_end)[f.across];
+  const double towards_wall =
+      -f.inward * p.GravityAt(std::numeric_limits<double>::infinity())[f.across];
   if (towards_wall == 0 || p.phases.size() < 2) return 0;
   const double around = p.phases[p.SurroundingPhase()].rest_density;
   return (p.phases[p.main_phase].rest_density - around) * towards_wall / p.sigma;

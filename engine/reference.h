@@ -26,7 +26,8 @@ double AreaRadius(const Params& params, int main_phase_particles);
 bool StartsAsEllipse(const Params& params);
 
 // b = (rho_main - rho_around) g_w / sigma of sessile_drop.h for the diagnostics wall, g_w the
-// body force's component towards it (the other phase around the drop); 0 without one.
+// body force's component towards it (the other phase around the drop), the force a ramp ends
+// at; 0 without one.
 double PressingCurvature(const Params& params);
 
 // Whether the drop's spreading has Blake's law of spreading_law.h to follow: the contact-line

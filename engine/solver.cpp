@@ -121,7 +121,7 @@ void Solver::SetGravity(const Vec2& g) {
 
 void Solver::SetDamping(double rate) {
   params_.damping_rate = rate;
-  params_.damping_until = params_.t_end;
+  params_.damping_until = std::numeric_limits<double>::infinity();
 }
 
 void Solver::SetShearPeak(double peak_speed) {

@@ -82,7 +82,7 @@ class Solver {
   // moved into it if it lies outside.
   void SetContactWindow(int side, double receding, double advancing);
   void SetSurfaceTension(double sigma);
-  void SetDamping(double rate);    // 1/s, from now until time.end
+  void SetDamping(double rate);    // 1/s, from now on
   void SetGravity(const Vec2& g);  // m/s^2, in the case's gravity.form; ends a ramp
   // A new peak for every shear-flow event: one still to come will use it; one already past
   // imposes its profile again at once, so the flow changes now.

@@ -30,16 +30,18 @@ constexpr double kSearchBytes = 4 * sizeof(int) + sizeof(Vec2) + sizeof(int);
 
 }  // namespace
 
-CaseEstimate EstimateCase(const Params& p) {
+CaseEstimate EstimateCase(const Case& c) {
+  const Params& p = c.params;
+  const RunSettings& run = c.run;
   CaseEstimate e;
   const double nx = std::round((p.domain_max.x() - p.domain_min.x()) / p.dx);
   const double ny = std::round((p.domain_max.y() - p.domain_min.y()) / p.dx);
   const auto layers = [&](Side s) { return p.walls[s].present ? double(p.walls[s].layers) : 0.0; };
   e.fluid_sites = nx * ny;
   e.wall = (nx + layers(kLeft) + layers(kRight)) * (ny + layers(kBottom) + layers(kTop)) - nx * ny;
-  const double outputs = std::floor(p.t_end / p.output_interval + 1e-9);
+  const double outputs = std::floor(run.t_end / run.output_interval + 1e-9);
   const bool end_on_an_output =
-      std::abs(p.t_end - outputs * p.output_interval) < 1e-9 * p.output_interval;
+      std::abs(run.t_end - outputs * run.output_interval) < 1e-9 * run.output_interval;
   e.rows = 1 + outputs + (end_on_an_output ? 0 : 1);
   // Neighbours within 2h plus the half-h skin (the candidates), on the initial lattice.
   const double candidates = std::numbers::pi * std::pow(2.5 * p.h_over_dx, 2);

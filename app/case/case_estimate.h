@@ -4,7 +4,7 @@
 // engine/neighbours.h). The loader refuses a case whose estimate passes the limit
 // (`limits.memory_gb`, default half the machine's memory), so that a mistyped spacing cannot
 // fill the machine.
-#include "engine/params.h"
+#include "app/case/parameter_table.h"
 
 namespace droplab {
 
@@ -16,7 +16,7 @@ struct CaseEstimate {
 };
 
 // Counts in double: a spacing of 1e-8 m gives more cells than an int holds.
-CaseEstimate EstimateCase(const Params& params);
+CaseEstimate EstimateCase(const Case& c);
 // Half of the machine's physical memory, in bytes.
 double DefaultMemoryLimit();
 

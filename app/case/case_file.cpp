@@ -410,7 +410,7 @@ void CheckWindows(const std::string& file, const toml::table& root, Case& c) {
 
 // Refuses, before anything is allocated, a case that would not fit the memory limit.
 void CheckResources(const std::string& file, const toml::node* limit_node, const Case& c) {
-  const CaseEstimate e = EstimateCase(c.params);
+  const CaseEstimate e = EstimateCase(c);
   if (e.bytes <= c.memory_limit_bytes) return;
   std::ostringstream o;
   o.precision(3);

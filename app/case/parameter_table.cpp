@@ -338,10 +338,10 @@ std::vector<Key> MakeKeys() {
         "required for an ellipse"));
 
   add(NumberKey("time.end", "s", N::kRequired, Positive(), "simulated time at which the run stops",
-                [](Case& c, int) -> double& { return c.params.t_end; }));
+                [](Case& c, int) -> double& { return c.run.t_end; }));
   add(NumberKey("time.output_interval", "s", N::kRequired, Positive(),
                 "interval of the rows of series.csv",
-                [](Case& c, int) -> double& { return c.params.output_interval; }));
+                [](Case& c, int) -> double& { return c.run.output_interval; }));
   add(NumberKey("time.acoustic_cfl", "", N::kOptional, Closed(0.05, 1),
                 "C in the acoustic step limit C h / (c0 + max|v|); the leap-frog's linear limit "
                 "is 1.86, and above 0.4 the density error grows (README, \"Where the method "
@@ -474,7 +474,7 @@ std::vector<Key> MakeKeys() {
                   "required for a meniscus"));
   add(NumberKey("diagnostics.equilibrium_fraction", "", N::kOptional, Range{0, 1, true, false},
                 "last part of the run averaged into summary.json's equilibrium",
-                [](Case& c, int) -> double& { return c.params.equilibrium_fraction; }));
+                [](Case& c, int) -> double& { return c.run.equilibrium_fraction; }));
 
   add(BoolKey("output.vtk",
               "also write, at every row of series.csv, the particles as vtk/particles_NNNNNN.vtp "

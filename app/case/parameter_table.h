@@ -17,11 +17,20 @@ namespace droplab {
 
 class Solver;
 
+// How far a case is run and how it is written: the run's settings, which the solver does not
+// need (Params holds the physics it steps).
+struct RunSettings {
+  double t_end = 0;                   // time.end, s
+  double output_interval = 0;         // time.output_interval, s: the rows of series.csv
+  double equilibrium_fraction = 0.2;  // the last part of the run averaged as "equilibrium"
+};
+
 // A case as loaded: the engine's parameters and what only the application uses.
 struct Case {
   std::string path;
   std::string name;  // file name without folder and extension
   Params params;
+  RunSettings run;
   double memory_limit_bytes = 0;  // limits.memory_gb: a case estimated above it is refused
   bool vtk = false;               // output.vtk: VTK files at every output row (vtk_file.h)
   // surface.advancing_angle, surface.receding_angle: the window of every wall that gives none of

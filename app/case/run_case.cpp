@@ -42,14 +42,14 @@ Prepared Prepare(const RunOptions& opt) {
   r.out = opt.out_dir.empty() ? "out/" + r.c.name : opt.out_dir;
   if (!opt.restart.empty()) {
     State s = ReadStateFile(opt.restart, r.c.params);
-    if (s.time >= r.c.params.t_end)
+    if (s.time >= r.c.run.t_end)
       throw InputError(opt.restart + ": the state is at t = " + std::to_string(s.time) +
-                       " s, not before time.end = " + std::to_string(r.c.params.t_end) + " s");
+                       " s, not before time.end = " + std::to_string(r.c.run.t_end) + " s");
     r.solver = std::make_unique<Solver>(r.c.params, std::move(s), /*resume=*/true);
   } else {
     r.solver = std::make_unique<Solver>(r.c.params);
   }
-  CheckOutputInterval("time.output_interval", r.c.params.output_interval, r.solver->limits());
+  CheckOutputInterval("time.output_interval", r.c.run.output_interval, r.solver->limits());
   std::error_code ec;
   std::filesystem::create_directories(r.out, ec);
   if (ec) throw InputError(r.out + ": cannot create the output folder: " + ec.message());
@@ -77,7 +77,8 @@ RunSummary StartSummary(const Case& c, const Solver& solver) {
 
 // The rest of it: how the run ended, its cost, and the final and equilibrium values.
 void FinishSummary(const RunDriver& driver, const Series& series, double t_start,
-                   long long step_start, double wall_time, RunSummary& summary) {
+                   long long step_start, double wall_time, double equilibrium_fraction,
+                   RunSummary& summary) {
   const State& s = driver.solver().state();
   summary.status = driver.status();
   summary.message = driver.message();
@@ -88,8 +89,7 @@ void FinishSummary(const RunDriver& driver, const Series& series, double t_start
       wall_time > 0 ? summary.steps * static_cast<double>(s.size()) / wall_time : 0;
   summary.final_values = series.rows.back();
   summary.equilibrium_to = series.t.back();
-  summary.equilibrium_from =
-      series.t.back() - driver.solver().params().equilibrium_fraction * (series.t.back() - t_start);
+  summary.equilibrium_from = series.t.back() - equilibrium_fraction * (series.t.back() - t_start);
   summary.equilibrium = series.MeanFrom(summary.equilibrium_from);
   const double period = summary.reference.Get("period");
   if (std::isfinite(period)) {
@@ -204,15 +204,15 @@ int RunCase(const RunOptions& opt, RunSummary* summary_out, Series* series_out) 
   const long long step_start = s.step;
   const auto t0 = std::chrono::steady_clock::now();
   const Profile profile_before = solver.profile();
-  RunDriver driver(*run.solver, p.output_interval);
+  RunDriver driver(*run.solver, run.c.run.output_interval, run.c.run.t_end);
   {
     InterruptGuard guard;
-    ProgressLine progress(run.c.name, solver);
+    ProgressLine progress(run.c.name, solver, run.c.run.t_end);
     driver.Run(record, opt.progress ? &progress : nullptr);
   }
   FinishSummary(driver, series, t_start, step_start,
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
-                summary);
+                run.c.run.equilibrium_fraction, summary);
   if (opt.profile)
     summary.profile = StageSeconds(profile_before, solver.profile(), summary.wall_time);
   WarnUndefined(summary);

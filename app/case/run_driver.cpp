@@ -62,9 +62,10 @@ InterruptGuard::~InterruptGuard() {
 
 bool InterruptGuard::Interrupted() { return g_interrupts > 0; }
 
-ProgressLine::ProgressLine(std::string name, const Solver& solver)
+ProgressLine::ProgressLine(std::string name, const Solver& solver, double t_end)
     : name_(std::move(name)),
       solver_(solver),
+      t_end_(t_end),
       t_start_(solver.state().time),
       step_start_(solver.state().step),
       start_(Clock::now()) {}
@@ -75,10 +76,9 @@ void ProgressLine::Update() {
   last_ = wall;
   written_ = true;
   const State& s = solver_.state();
-  const double t_end = solver_.params().t_end;
-  const double done = (s.time - t_start_) / (t_end - t_start_);
+  const double done = (s.time - t_start_) / (t_end_ - t_start_);
   std::fprintf(stderr, "\r%s: t = %.4g s of %.4g (%3.0f %%), %.0f steps/s, %.0f s left   ",
-               name_.c_str(), s.time, t_end, 100 * done, (s.step - step_start_) / wall,
+               name_.c_str(), s.time, t_end_, 100 * done, (s.step - step_start_) / wall,
                done > 0 ? wall * (1 - done) / done : 0.0);
 }
 
@@ -87,12 +87,12 @@ void ProgressLine::Finish() {
   written_ = false;
 }
 
-RunDriver::RunDriver(Solver& solver, double interval)
+RunDriver::RunDriver(Solver& solver, double interval, double t_end)
     : solver_(&solver),
-      stops_(interval > 0 ? interval : solver.params().t_end, solver.params().t_end,
-             kStopTolerance * solver.limits().Min()) {}
+      t_end_(t_end),
+      stops_(interval > 0 ? interval : t_end, t_end, kStopTolerance * solver.limits().Min()) {}
 
-bool RunDriver::AtEnd() const { return solver_->state().time >= solver_->params().t_end; }
+bool RunDriver::AtEnd() const { return solver_->state().time >= t_end_; }
 
 bool RunDriver::Step(double until) {
   if (status_ == RunStatus::kBlewUp) return false;

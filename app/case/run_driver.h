@@ -39,13 +39,14 @@ class InterruptGuard {
 // done, steps per second and the wall time left at the pace so far.
 class ProgressLine {
  public:
-  ProgressLine(std::string name, const Solver& solver);
+  ProgressLine(std::string name, const Solver& solver, double t_end);
   void Update();
   void Finish();  // ends the line, if one was written
 
  private:
   std::string name_;
   const Solver& solver_;
+  double t_end_;
   double t_start_;
   long long step_start_;
   std::chrono::steady_clock::time_point start_;
@@ -56,9 +57,9 @@ class ProgressLine {
 class RunDriver {
  public:
   // Lands exactly on every k * `interval` (the outputs of run, the frames of record) and on
-  // time.end; `interval` 0 lands only on time.end. Past time.end (the interactive application
-  // may single-step on) only `until` limits a step.
-  RunDriver(Solver& solver, double interval);
+  // `t_end` (time.end); `interval` 0 lands only on t_end. Past t_end (the interactive
+  // application may single-step on) only `until` limits a step.
+  RunDriver(Solver& solver, double interval, double t_end);
 
   // One step, never past the next stop time nor `until`. Returns true when the step landed on a
   // stop time. A step that blows up sets status() to kBlewUp and message() to what happened and
@@ -76,6 +77,7 @@ class RunDriver {
 
  private:
   Solver* solver_;
+  double t_end_;
   OutputTimes stops_;
   RunStatus status_ = RunStatus::kDone;
   std::string message_;

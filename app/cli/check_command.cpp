@@ -62,7 +62,7 @@ void PrintBodyForce(const Params& p) {
 void PrintCase(const Case& c, const Solver& solver) {
   const Params& p = solver.params();
   const State& s = solver.state();
-  const CaseEstimate e = EstimateCase(p);
+  const CaseEstimate e = EstimateCase(c);
   std::printf("case: %s (%s)\n", c.name.c_str(), c.path.c_str());
   std::printf("particles:");
   for (size_t ph = 0; ph < p.phases.size(); ++ph) {
@@ -82,23 +82,22 @@ void PrintCase(const Case& c, const Solver& solver) {
       l.Min(), l.Limiting(), l.force, l.capillary, l.viscous, l.acoustic);
   if (std::isfinite(l.drag)) std::printf(", drag %.4g", l.drag);
   std::printf(" s)\n");
-  std::printf("steps to time.end = %.6g s: about %.0f at the first step\n", p.t_end,
-              std::ceil(p.t_end / l.Min()));
-  std::printf("output rows: %.0f (every %.6g s)\n", e.rows, p.output_interval);
+  std::printf("steps to time.end = %.6g s: about %.0f at the first step\n", c.run.t_end,
+              std::ceil(c.run.t_end / l.Min()));
+  std::printf("output rows: %.0f (every %.6g s)\n", e.rows, c.run.output_interval);
   PrintBodyForce(p);
 }
 
 // Times a few steps and scales them to the whole run.
-void PrintTimeEstimate(Solver& solver) {
-  const Params& p = solver.params();
+void PrintTimeEstimate(Solver& solver, double t_end) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   const double sim0 = solver.state().time;
   int steps = 0;
   double seconds = 0;
   while (steps < kSampleSteps || seconds < kSampleSeconds) {
-    if (solver.state().time >= p.t_end) break;
-    if (auto err = solver.Step(p.t_end)) {
+    if (solver.state().time >= t_end) break;
+    if (auto err = solver.Step(t_end)) {
       std::printf("run time: not estimated, the sample blew up: %s\n", err->c_str());
       return;
     }
@@ -107,7 +106,7 @@ void PrintTimeEstimate(Solver& solver) {
   }
   const double per_sim_second = seconds / (solver.state().time - sim0);
   std::printf("run time: about %.3g s on %d threads (from %d timed steps, %.3g s)\n",
-              per_sim_second * p.t_end, omp_get_max_threads(), steps, seconds);
+              per_sim_second * t_end, omp_get_max_threads(), steps, seconds);
 }
 
 }  // namespace
@@ -119,13 +118,13 @@ int Check(const CheckOptions& o) {
   try {
     c = LoadCase(o.case_path, o.overrides);
     solver = std::make_unique<Solver>(c.params);
-    CheckOutputInterval("time.output_interval", c.params.output_interval, solver->limits());
+    CheckOutputInterval("time.output_interval", c.run.output_interval, solver->limits());
   } catch (const InputError& e) {
     std::fprintf(stderr, "droplab: %s\n", e.what());
     return 1;
   }
   PrintCase(c, *solver);
-  if (o.time) PrintTimeEstimate(*solver);
+  if (o.time) PrintTimeEstimate(*solver, c.run.t_end);
   return 0;
 }
 

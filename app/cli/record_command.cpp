@@ -82,15 +82,14 @@ Recording Prepare(RecordOptions& o) {
   r.c = LoadCase(o.case_path, o.overrides);
   if (o.threads > 0) omp_set_num_threads(o.threads);
   r.view = ParseView(o, r.c);
-  if (o.frame_dt == 0) o.frame_dt = r.c.params.output_interval;
+  if (o.frame_dt == 0) o.frame_dt = r.c.run.output_interval;
   if (o.png_dir.empty() && o.mp4_path.empty())
     o.mp4_path = "out/" + r.c.name + "/" + r.c.name + ".mp4";
   if (!o.mp4_path.empty() && (o.width % 2 || o.height % 2))
     throw InputError("--size: an MP4 needs an even width and height");
   r.solver = std::make_unique<Solver>(r.c.params);
-  CheckOutputInterval(
-      o.frame_dt == r.c.params.output_interval ? "time.output_interval" : "--frame-dt", o.frame_dt,
-      r.solver->limits());
+  CheckOutputInterval(o.frame_dt == r.c.run.output_interval ? "time.output_interval" : "--frame-dt",
+                      o.frame_dt, r.solver->limits());
   if (o.zoom) {
     CheckZoom(*o.zoom, *r.solver);
     r.view.zoom = o.zoom;
@@ -124,11 +123,11 @@ int Record(RecordOptions o) {
 
   InterruptGuard guard;
   SnapshotQueue queue(4);
-  RunDriver driver(*r.solver, o.frame_dt);
+  RunDriver driver(*r.solver, o.frame_dt, r.c.run.t_end);
   std::thread engine([&] {
     // OpenMP keeps the thread count per thread: Prepare's call set only this one's.
     if (o.threads > 0) omp_set_num_threads(o.threads);
-    ProgressLine progress(r.c.name, *r.solver);
+    ProgressLine progress(r.c.name, *r.solver, r.c.run.t_end);
     driver.Run([&] { queue.Push(TakeSnapshot(*r.solver)); }, &progress);
     queue.Close();
   });

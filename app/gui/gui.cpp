@@ -89,7 +89,7 @@ class Gui {
       // numbers and plots, the contact-line zoom's place) each 1/10 s: measuring costs the
       // engine some 5 ms.
       : window_(window),
-        engine_(c.params, /*start_paused=*/true, /*publish_while_running=*/true, kPublishEvery,
+        engine_(c, /*start_paused=*/true, /*publish_while_running=*/true, kPublishEvery,
                 std::chrono::milliseconds(100), threads) {
     view_.width = window.width();
     view_.height = window.height();
@@ -97,7 +97,7 @@ class Gui {
     view_.case_name = c.name;
     view_.style = style;
     panels_ = std::make_unique<Panels>(engine_, view_);
-    panels_->ResetTo(c.path, overrides, c.params);
+    panels_->ResetTo(c.path, overrides, c);
     panels_->Log("loaded " + c.path);
   }
 
@@ -175,7 +175,8 @@ class Gui {
     snapshot_ = engine_.LatestSnapshot();
     const EngineStatus status = engine_.Status();
     engine_running_ = !status.paused;
-    const Params p = engine_.CurrentParams();
+    const Case c = engine_.CurrentCase();
+    const Params& p = c.params;
     panels_->Draw(status, ReferenceAnswers(p, snapshot_.ParticlesOfPhase(snapshot_.main_phase)));
     HelpPanel();
     const bool mouse_free = !io.WantCaptureMouse;
@@ -183,7 +184,7 @@ class Gui {
     ImGui::Render();
     if (!io.WantCaptureKeyboard) Keys(in);
     if (mouse_free) Camera(in);
-    DriveEngine(status, p.t_end);
+    DriveEngine(status, c.run.t_end);
     if (const auto request = panels_->TakeRecordRequest())
       panels_->SetRecording(false, 0,
                             "recording is for sessions and droplab record, whose frames keep "

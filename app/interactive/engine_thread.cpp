@@ -13,12 +13,12 @@ namespace {
 using Clock = std::chrono::steady_clock;
 }
 
-EngineThread::EngineThread(Params params, bool start_paused, bool publish_while_running,
+EngineThread::EngineThread(Case c, bool start_paused, bool publish_while_running,
                            std::chrono::milliseconds publish_every,
                            std::chrono::milliseconds measure_every, int threads)
-    : solver_(std::make_unique<Solver>(params)),
-      driver_(*solver_, 0),
-      params_copy_(params),
+    : solver_(std::make_unique<Solver>(c.params)),
+      driver_(*solver_, 0, c.run.t_end),
+      case_(std::move(c)),
       paused_(start_paused),
       publish_while_running_(publish_while_running),
       publish_every_(publish_every),
@@ -63,7 +63,12 @@ Snapshot EngineThread::LatestSnapshot() const {
 
 Params EngineThread::CurrentParams() const {
   std::lock_guard lock(mutex_);
-  return params_copy_;
+  return case_.params;
+}
+
+Case EngineThread::CurrentCase() const {
+  std::lock_guard lock(mutex_);
+  return case_;
 }
 
 void EngineThread::WaitIdle() {
@@ -90,8 +95,9 @@ void EngineThread::Apply(const EngineCommand& c) {
       paused_ = false;
       break;
     case EngineCommand::kReset:
-      solver_ = std::make_unique<Solver>(*c.params);
-      driver_ = RunDriver(*solver_, 0);
+      case_ = *c.reset_to;
+      solver_ = std::make_unique<Solver>(case_.params);
+      driver_ = RunDriver(*solver_, 0, case_.run.t_end);
       republish_ = true;
       status_.error.clear();
       run_until_.reset();
@@ -119,7 +125,7 @@ void EngineThread::Publish(bool force) {
   std::lock_guard lock(mutex_);
   latest_ = std::move(snap);
   if (measure) status_.diagnostics = std::move(d);
-  params_copy_ = solver_->params();
+  case_.params = solver_->params();
 }
 
 void EngineThread::Loop() {
@@ -136,7 +142,7 @@ void EngineThread::Loop() {
         commands_.pop_front();
       }
       if (quit_) return;
-      const double t = solver_->state().time, t_end = solver_->params().t_end;
+      const double t = solver_->state().time, t_end = case_.run.t_end;
       if (run_until_ && t >= *run_until_) {
         run_until_.reset();
         paused_ = true;

@@ -12,6 +12,7 @@
 #include <string>
 #include <thread>
 
+#include "app/case/parameter_table.h"
 #include "app/case/run_driver.h"
 #include "engine/diagnostics.h"
 #include "engine/snapshot.h"
@@ -21,14 +22,14 @@ namespace droplab {
 
 struct EngineCommand {
   enum Kind { kPause, kResume, kStep, kRunUntil, kReset, kSet };
-  EngineCommand(Kind k, double v = 0, std::shared_ptr<const Params> p = nullptr)
-      : kind(k), value(v), params(std::move(p)) {}
+  EngineCommand(Kind k, double v = 0, std::shared_ptr<const Case> c = nullptr)
+      : kind(k), value(v), reset_to(std::move(c)) {}
   // kSet: a live key of the parameter table (app/case/parameter_table.h) to `value`, in its unit.
   EngineCommand(std::string k, double v) : kind(kSet), value(v), key(std::move(k)) {}
   Kind kind;
   double value;  // kRunUntil: the time; kSet: the key's new value
   std::string key;
-  std::shared_ptr<const Params> params;  // kReset: the case to start again from
+  std::shared_ptr<const Case> reset_to;  // kReset: the case to start again from
 };
 
 struct EngineStatus {
@@ -50,7 +51,7 @@ class EngineThread {
   // grid, which at 30 a second took a quarter of the engine's time). A pause or a single step
   // publishes both. `threads`: the solver's OpenMP threads, set in the engine's own thread
   // (OpenMP keeps the count per thread); 0 leaves OpenMP's default.
-  EngineThread(Params params, bool start_paused, bool publish_while_running = true,
+  EngineThread(Case c, bool start_paused, bool publish_while_running = true,
                std::chrono::milliseconds publish_every = std::chrono::milliseconds(10),
                std::chrono::milliseconds measure_every = std::chrono::milliseconds(0),
                int threads = 0);
@@ -66,6 +67,8 @@ class EngineThread {
   void WaitIdle();
   // The solver's parameters as the engine has them now (a copy).
   Params CurrentParams() const;
+  // The case the engine runs: as loaded, with its parameters as the engine has them now.
+  Case CurrentCase() const;
 
  private:
   void Loop();
@@ -78,7 +81,7 @@ class EngineThread {
   std::condition_variable wake_, idle_;
   std::deque<EngineCommand> commands_;
   Snapshot latest_;
-  Params params_copy_;
+  Case case_;  // its run's time.end ends the running; its params follow the solver's at Publish
   EngineStatus status_;
   bool paused_;
   bool quit_ = false;

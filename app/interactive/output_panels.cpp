@@ -81,7 +81,7 @@ void Panels::ViewPanel(const EngineStatus& status) {
 // width, with the wall's particles (and a spacing) at its edge, so that the fluid above the
 // line fills it rather than the inside of the wall.
 std::optional<WorldRect> Panels::ContactLineZoom(const EngineStatus& status) const {
-  const Params& p = params_;
+  const Params& p = case_.params;
   const PixelRect area = DrawingArea(view_);
   const double aspect = std::max(1.0, area.y1 - area.y0) / std::max(1.0, area.x1 - area.x0);
   double along_half = 8 * 2 * p.h();

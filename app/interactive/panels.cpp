@@ -29,12 +29,12 @@ bool HasElement(const Params& p, const Key& k) {
 }  // namespace
 
 Panels::Panels(EngineThread& engine, View& view) : engine_(engine), view_(view) {
-  ResetTo("", {}, engine.CurrentParams());
+  ResetTo("", {}, engine.CurrentCase());
 }
 
 void Panels::ResetTo(const std::string& case_path, const std::vector<std::string>& overrides,
-                     const Params& params) {
-  params_ = params;
+                     const Case& c) {
+  case_ = c;
   if (!case_path.empty()) {
     case_path_ = case_path;
     overrides_ = overrides;
@@ -42,14 +42,12 @@ void Panels::ResetTo(const std::string& case_path, const std::vector<std::string
   }
   live_.clear();
   sliders_.clear();
-  Case c;
-  c.params = params;
   for (const Key& k : CaseKeys())
     if (k.widget)
-      sliders_[k.path] = HasElement(params, k)
+      sliders_[k.path] = HasElement(c.params, k)
                              ? static_cast<float>(std::get<double>(k.get(c, 0)) * k.widget->scale)
                              : 0.0f;
-  frame_interval_ = params.output_interval;
+  frame_interval_ = c.run.output_interval;
   frame_interval_ms_ = static_cast<float>(frame_interval_ * 1e3);
   plots_.Clear();
   playing_ = false;
@@ -108,8 +106,8 @@ void Panels::SetPlaying(bool on) {
 }
 
 void Panels::Reset() {
-  engine_.Send({EngineCommand::kReset, 0, std::make_shared<Params>(params_)});
-  ResetTo("", {}, params_);
+  engine_.Send({EngineCommand::kReset, 0, std::make_shared<Case>(case_)});
+  ResetTo("", {}, case_);
   Log("reset");
 }
 
@@ -156,8 +154,8 @@ void Panels::Draw(const EngineStatus& status, const Diagnostics& reference) {
 void Panels::Load(const std::string& path, const std::vector<std::string>& overrides) {
   try {
     const Case loaded = LoadCase(path, overrides);
-    engine_.Send({EngineCommand::kReset, 0, std::make_shared<Params>(loaded.params)});
-    ResetTo(path, overrides, loaded.params);
+    engine_.Send({EngineCommand::kReset, 0, std::make_shared<Case>(loaded)});
+    ResetTo(path, overrides, loaded);
     view_.case_name = loaded.name;
     Log("loaded " + path);
   } catch (const InputError& e) {
@@ -193,7 +191,7 @@ void Panels::ParametersPanel() {
   BeginWindow("Parameters", false);
   ImGui::PushItemWidth(240);
   for (const Key& k : CaseKeys())
-    if (k.widget && (!k.shown || k.shown(params_))) ParameterSlider(k);
+    if (k.widget && (!k.shown || k.shown(case_.params))) ParameterSlider(k);
   ImGui::PopItemWidth();
   EndWindow(false);
 }
@@ -206,7 +204,7 @@ void Panels::ParameterSlider(const Key& k) {
   const Widget& w = *k.widget;
   float& v = sliders_[k.path];
   const double si = v * (1 / w.scale);
-  ImGui::BeginDisabled(!HasElement(params_, k));
+  ImGui::BeginDisabled(!HasElement(case_.params, k));
   const bool changed = ImGui::SliderFloat(w.label.c_str(), &v, w.min, w.max, w.format.c_str());
   ImGui::EndDisabled();
   if (k.live) {
@@ -219,9 +217,9 @@ void Panels::ParameterSlider(const Key& k) {
     overrides.push_back(k.path + "=" + ShowNumber(v * (1 / w.scale)));
     try {
       const Case loaded = LoadCase(case_path_, overrides);
-      engine_.Send({EngineCommand::kReset, 0, std::make_shared<Params>(loaded.params)});
+      engine_.Send({EngineCommand::kReset, 0, std::make_shared<Case>(loaded)});
       for (const auto& [key, c] : live_) engine_.Send(c);
-      params_ = loaded.params;
+      case_ = loaded;
       plots_.Clear();
       playing_ = false;
       Log(Lowercase(w.label) + " " + ShowNumber(v) + " " + ShownUnit(w) + ": reset");
@@ -268,7 +266,7 @@ void Panels::RunPanel(const EngineStatus& status) {
     playing_ = false;
     stop_at_.reset();
   }
-  if (playing_ && status.time >= params_.t_end) {
+  if (playing_ && status.time >= case_.run.t_end) {
     playing_ = false;
     Log("reached time.end");
   }

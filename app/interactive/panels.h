@@ -41,7 +41,7 @@ class Panels {
   void Draw(const EngineStatus& status, const Diagnostics& reference);
   // A new case: the sliders take its values, the plots start again, paused.
   void ResetTo(const std::string& case_path, const std::vector<std::string>& overrides,
-               const Params& params);
+               const Case& c);
 
   bool playing() const { return playing_; }
   bool show_panels() const { return show_panels_; }
@@ -89,7 +89,7 @@ class Panels {
 
   EngineThread& engine_;
   View& view_;
-  Params params_;
+  Case case_;  // as the engine was last reset to
   std::string case_path_;
   std::vector<std::string> overrides_;  // the case's `--set`-style overrides
   // The live changes since the case was loaded, by key: a case built again replays them.

@@ -235,15 +235,15 @@ class Session {
     } catch (const InputError& e) {
       Fail(e.what());
     }
-    t_end_ = c.params.t_end;
+    t_end_ = c.run.t_end;
     if (!engine_) {
-      engine_ = std::make_unique<EngineThread>(c.params, /*start_paused=*/true,
+      engine_ = std::make_unique<EngineThread>(c, /*start_paused=*/true,
                                                /*publish_while_running=*/false);
       panels_ = std::make_unique<Panels>(*engine_, view_);
     } else {
-      engine_->Send({EngineCommand::kReset, 0, std::make_shared<Params>(c.params)});
+      engine_->Send({EngineCommand::kReset, 0, std::make_shared<Case>(c)});
     }
-    panels_->ResetTo(path, overrides, c.params);
+    panels_->ResetTo(path, overrides, c);
     panels_->Log("loaded " + path);
     view_.case_name = c.name;
     engine_->WaitIdle();

@@ -19,8 +19,8 @@ Solver WettingSolver(std::vector<std::string> sets) {
 }
 
 TEST(RunDriver, LandsOnEveryIntervalAndOnTheEnd) {
-  Solver solver = WettingSolver({"time.end=4e-6"});
-  RunDriver driver(solver, 1.5e-6);
+  Solver solver = WettingSolver({});
+  RunDriver driver(solver, 1.5e-6, 4e-6);
   std::vector<double> stops;
   EXPECT_EQ(driver.Run([&] { stops.push_back(solver.state().time); }, nullptr), RunStatus::kDone);
   const std::vector<double> expected = {0, 1.5e-6, 3e-6, 4e-6};
@@ -30,8 +30,8 @@ TEST(RunDriver, LandsOnEveryIntervalAndOnTheEnd) {
 }
 
 TEST(RunDriver, AStepTowardUntilLandsOnItAndIsNotAStop) {
-  Solver solver = WettingSolver({"time.end=4e-6"});
-  RunDriver driver(solver, 0);  // stops only at time.end
+  Solver solver = WettingSolver({});
+  RunDriver driver(solver, 0, 4e-6);  // stops only at the end
   int stops = 0;
   while (solver.state().time < 2e-6) stops += driver.Step(2e-6);
   EXPECT_EQ(solver.state().time, 2e-6);
@@ -45,8 +45,8 @@ TEST(RunDriver, AStepTowardUntilLandsOnItAndIsNotAStop) {
 }
 
 TEST(RunDriver, CtrlCUnderAGuardStopsTheRunAndTheGuardRestoresTheDefault) {
-  Solver solver = WettingSolver({"time.end=1e-5"});
-  RunDriver driver(solver, 1e-6);
+  Solver solver = WettingSolver({});
+  RunDriver driver(solver, 1e-6, 1e-5);
   int stops = 0;
   {
     InterruptGuard guard;
@@ -71,8 +71,8 @@ TEST(RunDriver, CtrlCUnderAGuardStopsTheRunAndTheGuardRestoresTheDefault) {
 
 TEST(RunDriver, ABlownUpStateIsSteppedNoFurther) {
   // c0 = 2 m/s is far too soft for the wetting start: the density error passes 10 %.
-  Solver solver = WettingSolver({"eos.sound_speed=2", "time.end=0.1e-3"});
-  RunDriver driver(solver, 1e-6);
+  Solver solver = WettingSolver({"eos.sound_speed=2"});
+  RunDriver driver(solver, 1e-6, 0.1e-3);
   EXPECT_EQ(driver.Run([] {}, nullptr), RunStatus::kBlewUp);
   EXPECT_NE(driver.message().find(", step "), std::string::npos) << driver.message();
   const long long step = solver.state().step;

@@ -54,11 +54,11 @@ TEST(OutputTimes, AnEventAnUlpFromAnOutputTakesNoStepOfItsOwn) {
   e.peak_speed = 0.1;
   e.height = p.domain_max.y() - p.domain_min.y();
   p.events.push_back(e);
-  p.t_end = 1.2e-5;
+  const double t_end = 1.2e-5;
   Solver solver(p);
-  const OutputTimes outputs(1e-6, p.t_end, kStopTolerance * solver.limits().Min());
+  const OutputTimes outputs(1e-6, t_end, kStopTolerance * solver.limits().Min());
   double smallest = 1;
-  while (solver.state().time < p.t_end) {
+  while (solver.state().time < t_end) {
     ASSERT_FALSE(solver.Step(outputs.NextAfter(solver.state().time)));
     smallest = std::min(smallest, solver.last_dt());
   }

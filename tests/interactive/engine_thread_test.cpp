@@ -13,7 +13,7 @@
 namespace droplab {
 namespace {
 
-Params Wetting() { return LoadCase(test::CasePath("wetting")).params; }
+Case Wetting() { return LoadCase(test::CasePath("wetting")); }
 
 TEST(EngineThread, PauseStopsTimeAndStepAdvancesExactlyOne) {
   EngineThread engine(Wetting(), /*start_paused=*/false);
@@ -60,9 +60,9 @@ TEST(EngineThread, RunUntilPausesAtThatTime) {
 
 // A run until a time past time.end stops at the end and goes idle (it once waited forever).
 TEST(EngineThread, RunUntilPastTheEndStopsAtTheEnd) {
-  Params p = Wetting();
-  p.t_end = 4e-6;
-  EngineThread engine(p, /*start_paused=*/true);
+  Case c = Wetting();
+  c.run.t_end = 4e-6;
+  EngineThread engine(c, /*start_paused=*/true);
   engine.Send({EngineCommand::kRunUntil, 1.0});
   engine.WaitIdle();
   EXPECT_DOUBLE_EQ(engine.Status().time, 4e-6);
@@ -71,8 +71,7 @@ TEST(EngineThread, RunUntilPastTheEndStopsAtTheEnd) {
 
 // A new shear peak before the event is what the event imposes.
 TEST(EngineThread, ShearPeakReachesThePendingEvent) {
-  Params p = LoadCase(test::CasePath("shear")).params;
-  EngineThread engine(p, /*start_paused=*/true);
+  EngineThread engine(LoadCase(test::CasePath("shear")), /*start_paused=*/true);
   engine.Send({"events[].peak_speed", 0.5});
   engine.WaitIdle();
   ASSERT_EQ(engine.CurrentParams().events.size(), 1u);

@@ -26,7 +26,7 @@ std::string Shown(double v) {
 std::map<std::string, WidgetInfo> DrawnWidgets(const Case& c, EngineThread& engine) {
   View view;
   Panels panels(engine, view);
-  panels.ResetTo(c.path, {}, c.params);
+  panels.ResetTo(c.path, {}, c);
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;
@@ -44,7 +44,7 @@ std::map<std::string, WidgetInfo> DrawnWidgets(const Case& c, EngineThread& engi
 
 TEST(Panels, ParameterSlidersComeFromTheTable) {
   const Case c = LoadCase(test::CasePath("shear"));  // has an event, so every slider is live
-  EngineThread engine(c.params, /*start_paused=*/true);
+  EngineThread engine(c, /*start_paused=*/true);
   const std::map<std::string, WidgetInfo> widgets = DrawnWidgets(c, engine);
 
   int sliders = 0;
@@ -76,7 +76,7 @@ TEST(Panels, WallsThatDifferGetTheirOwnSliders) {
                           {"walls.left.contact_angle=45", "walls.right.contact_angle=45",
                            "walls.bottom.contact_angle=90", "walls.top.contact_angle=90",
                            "walls.left.advancing_angle=60"});
-  EngineThread engine(c.params, /*start_paused=*/true);
+  EngineThread engine(c, /*start_paused=*/true);
   const std::map<std::string, WidgetInfo> shown = DrawnWidgets(c, engine);
   EXPECT_EQ(shown.count("Contact angle"), 0u);
   EXPECT_EQ(shown.count("Advancing angle"), 0u);
@@ -100,7 +100,7 @@ TEST(Panels, WallsThatDifferGetTheirOwnSliders) {
 
   // Alike walls show the sliders for all, and none per wall.
   const Case alike = LoadCase(test::CasePath("tank"));
-  EngineThread alike_engine(alike.params, /*start_paused=*/true);
+  EngineThread alike_engine(alike, /*start_paused=*/true);
   const std::map<std::string, WidgetInfo> one = DrawnWidgets(alike, alike_engine);
   EXPECT_EQ(one.count("Contact angle"), 1u);
   EXPECT_EQ(one.count("Left wall angle"), 0u);
@@ -110,7 +110,7 @@ TEST(Panels, WallsThatDifferGetTheirOwnSliders) {
 // the floor, gravity.y for one on a side wall.
 TEST(Panels, TheBodyForceSliderActsAlongTheDropsWall) {
   const Case floor = LoadCase(test::CasePath("incline"));
-  EngineThread engine(floor.params, /*start_paused=*/true);
+  EngineThread engine(floor, /*start_paused=*/true);
   const std::map<std::string, WidgetInfo> shown = DrawnWidgets(floor, engine);
   ASSERT_EQ(shown.count("Body force along the wall"), 1u);
   EXPECT_EQ(shown.at("Body force along the wall").value, Shown(floor.params.gravity.x()));
@@ -126,7 +126,7 @@ TEST(Panels, TheBodyForceSliderActsAlongTheDropsWall) {
 }
 
 TEST(Panels, OnlyLiveKeysReachTheRunningEngine) {
-  EngineThread engine(LoadCase(test::CasePath("wetting")).params, /*start_paused=*/true);
+  EngineThread engine(LoadCase(test::CasePath("wetting")), /*start_paused=*/true);
   EXPECT_NO_THROW(engine.Send({"surface.sigma", 0.03}));
   EXPECT_THROW(engine.Send({"particles.dx", 1e-6}), std::invalid_argument);
   EXPECT_THROW(engine.Send({"no.such_key", 1}), std::invalid_argument);

@@ -29,7 +29,6 @@ Params OilDiscInWater(double dx, double size, double radius) {
   oil.radii = Vec2(radius, radius);
   p.fills = {water, oil};
   p.sound_speed = 20;
-  p.t_end = 1;
   return p;
 }
 
