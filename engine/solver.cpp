@@ -87,48 +87,31 @@ Solver::Solver(Params params, State initial, bool resume)
   first_layer_main_at_start_ = FirstLayerMain(params_, state_);
 }
 
-void Solver::SetContactAngle(int side, double degrees) {
-  WallSpec& w = params_.walls[side];
-  // A window keeps the static angle inside it: the end it passes goes with it.
-  if (w.HasWindow()) {
-    w.receding_angle_deg = std::min(w.receding(), degrees);
-    w.advancing_angle_deg = std::max(w.advancing(), degrees);
+void Solver::SetParams(const Params& next) {
+  const auto same = [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); };
+  bool walls_moved = false;
+  for (int side = 0; side < 4; ++side) {
+    const WallSpec &a = params_.walls[side], &b = next.walls[side];
+    walls_moved = walls_moved || !same(a.contact_angle_deg, b.contact_angle_deg) ||
+                  !same(a.advancing_angle_deg, b.advancing_angle_deg) ||
+                  !same(a.receding_angle_deg, b.receding_angle_deg);
   }
-  w.contact_angle_deg = degrees;
-  AssignWallAngles(params_, state_);
-  wall_readings_ = WallReadings{};  // the reading points move with the angle
-}
-
-void Solver::SetContactWindow(int side, double receding, double advancing) {
-  WallSpec& w = params_.walls[side];
-  w.receding_angle_deg = receding;
-  w.advancing_angle_deg = advancing;
-  w.contact_angle_deg = std::clamp(w.contact_angle_deg, receding, advancing);
-  AssignWallAngles(params_, state_);
-  wall_readings_ = WallReadings{};  // its lists reach as far as the window moves the points
-  if (!params_.AnyWindow() && params_.contact_model == ContactModel::kAngle) {
-    contact_lines_.clear();
-    held_.clear();
+  std::vector<bool> flow_changed(params_.events.size());
+  for (size_t e = 0; e < params_.events.size(); ++e)
+    flow_changed[e] = event_done_[e] && params_.events[e].peak_speed != next.events[e].peak_speed;
+  params_ = next;
+  if (walls_moved) {
+    AssignWallAngles(params_, state_);
+    // The reading points move with the angle, and under a window their lists reach as far as
+    // it moves them.
+    wall_readings_ = WallReadings{};
+    if (!params_.AnyWindow() && params_.contact_model == ContactModel::kAngle) {
+      contact_lines_.clear();
+      held_.clear();
+    }
   }
-}
-
-void Solver::SetSurfaceTension(double sigma) { params_.sigma = sigma; }
-
-void Solver::SetGravity(const Vec2& g) {
-  params_.gravity = g;
-  params_.gravity_ramp_to = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
-}
-
-void Solver::SetDamping(double rate) {
-  params_.damping_rate = rate;
-  params_.damping_until = std::numeric_limits<double>::infinity();
-}
-
-void Solver::SetShearPeak(double peak_speed) {
-  for (size_t e = 0; e < params_.events.size(); ++e) {
-    params_.events[e].peak_speed = peak_speed;
-    if (event_done_[e]) ApplyShearEvent(params_, params_.events[e], state_);
-  }
+  for (size_t e = 0; e < params_.events.size(); ++e)
+    if (flow_changed[e]) ApplyShearEvent(params_, params_.events[e], state_);
 }
 
 void Solver::Evaluate(double dt) {

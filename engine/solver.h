@@ -76,17 +76,14 @@ class Solver {
   // time 0 or a restart): what a drop's wall_fraction is measured against (diagnostics.h).
   int first_layer_main_at_start() const { return first_layer_main_at_start_; }
 
-  // Parameters that may change between steps without a reset.
-  void SetContactAngle(int side, double degrees);
-  // The hysteresis window of one wall (degrees, receding <= advancing); the static angle is
-  // moved into it if it lies outside.
-  void SetContactWindow(int side, double receding, double advancing);
-  void SetSurfaceTension(double sigma);
-  void SetDamping(double rate);    // 1/s, from now on
-  void SetGravity(const Vec2& g);  // m/s^2, in the case's gravity.form; ends a ramp
-  // A new peak for every shear-flow event: one still to come will use it; one already past
-  // imposes its profile again at once, so the flow changes now.
-  void SetShearPeak(double peak_speed);
+  // Takes `next` as the parameters from the next step on, recomputing what depends on the
+  // fields that changed: the walls' angles and the points their colour is read at (a wall's
+  // angle or window), the held contact lines (the last window gone), the flow of an event
+  // already past (its peak speed: it imposes its profile again at once). `next` may differ from
+  // params() only in what a running case may change, the keys of the parameter table with a live
+  // setter (app/case/parameter_table.h, which also keeps the rules between them): the walls'
+  // angles and windows, sigma, gravity and its ramp, damping and the events' peak speeds.
+  void SetParams(const Params& next);
 
  private:
   void Evaluate(double dt);  // advances density by dt, then all forces

@@ -1,8 +1,10 @@
 #include "app/case/parameter_table.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -91,14 +93,23 @@ Key PhaseKey(std::string path, std::string meaning, std::function<int&(Case&, in
   return k;
 }
 
-// Moves one end of a wall's window on a running simulation; moved past the other end, it takes
-// that end with it (Solver::SetContactWindow keeps the static angle inside).
-void MoveWindowEnd(Solver& s, int side, bool advancing, double v) {
-  const WallSpec& w = s.params().walls[side];
-  if (advancing)
-    s.SetContactWindow(side, std::min(w.receding(), v), v);
-  else
-    s.SetContactWindow(side, v, std::max(w.advancing(), v));
+// The rules a running case's walls keep, R <= theta <= A. A new static angle takes the end of
+// the window it passes with it.
+void MoveStaticAngle(WallSpec& w, double degrees) {
+  if (w.HasWindow()) {
+    w.receding_angle_deg = std::min(w.receding(), degrees);
+    w.advancing_angle_deg = std::max(w.advancing(), degrees);
+  }
+  w.contact_angle_deg = degrees;
+}
+
+// A window end moved past the other end takes it with it, and past the static angle takes that.
+void MoveWindowEnd(WallSpec& w, bool advancing, double v) {
+  const double receding = advancing ? std::min(w.receding(), v) : v;
+  const double advancing_end = advancing ? v : std::max(w.advancing(), v);
+  w.receding_angle_deg = receding;
+  w.advancing_angle_deg = advancing_end;
+  w.contact_angle_deg = std::clamp(w.contact_angle_deg, receding, advancing_end);
 }
 
 Key WithDefault(Key k, std::string text) {
@@ -106,7 +117,7 @@ Key WithDefault(Key k, std::string text) {
   return k;
 }
 
-Key WithWidget(Key k, Widget w, std::function<void(Solver&, double)> live = nullptr) {
+Key WithWidget(Key k, Widget w, std::function<void(Params&, double)> live = nullptr) {
   k.widget = std::move(w);
   k.live = std::move(live);
   return k;
@@ -167,14 +178,14 @@ std::vector<Key> MakeKeys() {
     // 1 to 179 degrees: 240 pixels wide (panels.cpp), under a degree a pixel, so that a drag
     // reaches every whole degree.
     angle.widget = Widget{"Contact angle", 1.0f, 179.0f, 1, "%.0f deg"};
-    angle.live = [](Solver& s, double v) {
-      for (int side = 0; side < 4; ++side) s.SetContactAngle(side, v);
+    angle.live = [](Params& p, double v) {
+      for (WallSpec& w : p.walls) MoveStaticAngle(w, v);
     };
     angle.shown = [](const Params& p) { return !WallsDiffer(p); };
     add(angle);
   }
   // The hysteresis window. A slider moved past the other end, or past the static angle, takes
-  // them with it (Solver::SetContactWindow), so a running case always has R <= theta <= A.
+  // them with it (MoveWindowEnd), so a running case always has R <= theta <= A.
   for (const bool advancing : {true, false}) {
     const std::string end = advancing ? "advancing" : "receding";
     Key window = NumberKey(
@@ -195,8 +206,8 @@ std::vector<Key> MakeKeys() {
     window.default_text = "surface.contact_angle (no hysteresis)";
     window.widget =
         Widget{advancing ? "Advancing angle" : "Receding angle", 1.0f, 179.0f, 1, "%.0f deg"};
-    window.live = [advancing](Solver& s, double v) {
-      for (int side = 0; side < 4; ++side) MoveWindowEnd(s, side, advancing, v);
+    window.live = [advancing](Params& p, double v) {
+      for (WallSpec& w : p.walls) MoveWindowEnd(w, advancing, v);
     };
     window.shown = [](const Params& p) { return !WallsDiffer(p); };
     add(window);
@@ -204,7 +215,7 @@ std::vector<Key> MakeKeys() {
   add(WithWidget(NumberKey("surface.sigma", "N/m", N::kRequired, Positive(), "interfacial tension",
                            [](Case& c, int) -> double& { return c.params.sigma; }),
                  {"Surface tension", 0.001f, 0.2f, 1, "%.4f N/m"},
-                 [](Solver& s, double v) { s.SetSurfaceTension(v); }));
+                 [](Params& p, double v) { p.sigma = v; }));
   add(NumberKey("surface.turned_depth", "dx", N::kOptional, AtLeast(0),
                 "contact-line fluid particles closer than this to a wall get the contact-angle "
                 "normal: 1 turns the first fluid layer only, 3 (= 2h / dx) all within 2h as in "
@@ -268,7 +279,7 @@ std::vector<Key> MakeKeys() {
                   [s](Case& c, int) -> double& { return c.params.walls[s].contact_angle_deg; }),
         "surface.contact_angle");
     angle.widget = Widget{shown_side + " wall angle", 1.0f, 179.0f, 1, "%.0f deg"};
-    angle.live = [s](Solver& solver, double v) { solver.SetContactAngle(s, v); };
+    angle.live = [s](Params& p, double v) { MoveStaticAngle(p.walls[s], v); };
     angle.shown = this_wall;
     add(angle);
     for (const bool advancing : {true, false}) {
@@ -287,8 +298,8 @@ std::vector<Key> MakeKeys() {
         return KeyValue(advancing ? w.advancing() : w.receding());
       };
       window.widget = Widget{shown_side + " wall " + end, 1.0f, 179.0f, 1, "%.0f deg"};
-      window.live = [s, advancing](Solver& solver, double v) {
-        MoveWindowEnd(solver, s, advancing, v);
+      window.live = [s, advancing](Params& p, double v) {
+        MoveWindowEnd(p.walls[s], advancing, v);
       };
       window.shown = this_wall;
       add(window);
@@ -362,7 +373,10 @@ std::vector<Key> MakeKeys() {
   add(WithWidget(NumberKey("events[].peak_speed", "m/s", N::kRequired, {}, "V_x at y = l / 2",
                            [](Case& c, int e) -> double& { return c.params.events[e].peak_speed; }),
                  {"Shear peak", 0.0f, 3.0f, 1, "%.2f m/s"},
-                 [](Solver& s, double v) { s.SetShearPeak(v); }));
+                 // Every event: one still to come uses it, one past imposes it again at once.
+                 [](Params& p, double v) {
+                   for (ShearEvent& e : p.events) e.peak_speed = v;
+                 }));
   add(NumberKey("events[].height", "m", N::kRequired, Positive(), "l, the height of the profile",
                 [](Case& c, int e) -> double& { return c.params.events[e].height; }));
   add(NumberKey("events[].above", "m", N::kOptional, AtLeast(0),
@@ -406,10 +420,10 @@ std::vector<Key> MakeKeys() {
                       axis ? "body acceleration, y" : "body acceleration, x",
                       [axis](Case& c, int) -> double& { return c.params.gravity[axis]; });
     g.widget = Widget{"Body force along the wall", -4e4f, 4e4f, 1, "%.0f m/s^2"};
-    g.live = [axis](Solver& s, double v) {
-      Vec2 now = s.params().gravity;
-      now[axis] = v;
-      s.SetGravity(now);
+    // A force set by hand ends a ramp.
+    g.live = [axis](Params& p, double v) {
+      p.gravity[axis] = v;
+      p.gravity_ramp_to = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
     };
     g.shown = [axis](const Params& p) {
       return p.diagnostics == DiagnosticsKind::kDrop &&
@@ -444,7 +458,11 @@ std::vector<Key> MakeKeys() {
                            "is off",
                            [](Case& c, int) -> double& { return c.params.damping_rate; }),
                  {"Damping", 0.0f, 2e4f, 1, "%.0f 1/s"},
-                 [](Solver& s, double v) { s.SetDamping(v); }));
+                 // From now on, whatever damping.until was.
+                 [](Params& p, double v) {
+                   p.damping_rate = v;
+                   p.damping_until = std::numeric_limits<double>::infinity();
+                 }));
   add(WithDefault(NumberKey("damping.until", "s", N::kOptional, {}, "the drag acts while t < until",
                             [](Case& c, int) -> double& { return c.params.damping_until; }),
                   "time.end"));
@@ -574,6 +592,33 @@ const Key* FindKey(const std::string& path) {
   for (const Key& k : CaseKeys())
     if (k.path == path) return &k;
   return nullptr;
+}
+
+std::optional<double> NumberAt(const Case& c, const std::string& dotted) {
+  // "events.0.peak_speed" is key "events[].peak_speed", element 0.
+  std::string path;
+  int element = 0;
+  std::istringstream in(dotted);
+  for (std::string part; std::getline(in, part, '.');) {
+    if (!part.empty() &&
+        std::all_of(part.begin(), part.end(), [](unsigned char ch) { return std::isdigit(ch); })) {
+      if (path.empty() || part.size() > 6) return std::nullopt;
+      element = std::stoi(part);
+      path += "[]";
+      continue;
+    }
+    path += (path.empty() ? "" : ".") + part;
+  }
+  const Key* k = FindKey(path);
+  if (k == nullptr || k->type != KeyType::kNumber) return std::nullopt;
+  if (!k->array().empty() && element >= ArraySize(c.params, k->array())) return std::nullopt;
+  return std::get<double>(k->get(c, element));
+}
+
+void ApplyLive(Solver& solver, const Key& key, double value) {
+  Params next = solver.params();
+  key.live(next, value);
+  solver.SetParams(next);
 }
 
 std::string CaseKeysMarkdown() {

@@ -82,9 +82,11 @@ struct Key {
   // A setter may throw std::invalid_argument with what was expected (an unknown phase name).
   std::function<KeyValue(const Case&, int element)> get;
   std::function<void(Case&, int element, const KeyValue&)> set;
-  // Applies a new value to a running simulation, between steps; empty for keys whose change
-  // needs the case built again from time 0.
-  std::function<void(Solver&, double)> live;
+  // Applies a new value to the parameters of a running simulation, with what the change takes
+  // along by the rules between keys (a static angle moved past a window's end moves it), for
+  // Solver::SetParams between steps (ApplyLive); empty for keys whose change needs the case
+  // built again from time 0.
+  std::function<void(Params&, double)> live;
   std::optional<Widget> widget;  // shown in the Parameters panel
   // When the widget is shown, for the case as loaded; empty: always.
   std::function<bool(const Params&)> shown;
@@ -95,6 +97,13 @@ struct Key {
 
 const std::vector<Key>& CaseKeys();
 const Key* FindKey(const std::string& path);
+// Sets live key `key` of a running simulation to `value` (in its unit), between steps: the one
+// path by which a case changes while it runs (the window, sessions, the engine thread).
+void ApplyLive(Solver& solver, const Key& key, double value);
+// The value of the number key at a dotted path as --set writes it (`surface.sigma`,
+// `events.0.peak_speed`: an element of an array of tables by its index); nothing for a path
+// that names no number key, or an element the case does not have.
+std::optional<double> NumberAt(const Case& c, const std::string& dotted);
 // The table as Markdown.
 std::string CaseKeysMarkdown();
 // A value as a case file writes it: 1.5, true, "normal".

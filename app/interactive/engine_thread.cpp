@@ -105,7 +105,7 @@ void EngineThread::Apply(const EngineCommand& c) {
       paused_ = true;
       break;
     case EngineCommand::kSet:
-      FindKey(c.key)->live(*solver_, c.value);  // checked by Send
+      ApplyLive(*solver_, *FindKey(c.key), c.value);  // checked by Send
       republish_ = true;
       break;
   }

@@ -12,12 +12,12 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
 #include "app/case/case_file.h"
 #include "app/case/run_driver.h"
-#include "app/case/shown_wall.h"
 #include "app/interactive/caption.h"
 #include "app/interactive/engine_thread.h"
 #include "app/interactive/panels.h"
@@ -284,30 +284,30 @@ class Session {
     }
   }
 
-  // The value an expectation names: `time`, `step`, `engine.contact_angle`,
-  // `engine.surface_tension`, `engine.damping`, `engine.dx`, `engine.shear_peak`, a diagnostic of
-  // the case, or else a widget's shown value.
+  // The value an expectation names: `time`, `step`, a number key of the case by its table name
+  // as the engine has it now (`surface.contact_angle`, `events.0.peak_speed`; the older
+  // `engine.*` names are aliases), a diagnostic of the case, or else a widget's shown value.
   bool EngineValue(const std::string& name, double& v) const {
+    static const std::map<std::string, std::string> kAliases = {
+        {"engine.contact_angle", "surface.contact_angle"},
+        {"engine.surface_tension", "surface.sigma"},
+        {"engine.damping", "damping.rate"},
+        {"engine.dx", "particles.dx"},
+        {"engine.shear_peak", "events.0.peak_speed"}};
     const EngineStatus s = engine_->Status();
-    const Params p = engine_->CurrentParams();
-    if (name == "time")
+    const auto alias = kAliases.find(name);
+    const std::string key = alias != kAliases.end() ? alias->second : name;
+    if (name == "time") {
       v = s.time;
-    else if (name == "step")
+    } else if (name == "step") {
       v = static_cast<double>(s.step);
-    else if (name == "engine.contact_angle")
-      v = ShownContactAngle(p);
-    else if (name == "engine.surface_tension")
-      v = p.sigma;
-    else if (name == "engine.damping")
-      v = p.damping_rate;
-    else if (name == "engine.dx")
-      v = p.dx;
-    else if (name == "engine.shear_peak" && !p.events.empty())
-      v = p.events.front().peak_speed;
-    else if (std::isfinite(s.diagnostics.Get(name)))
+    } else if (const std::optional<double> value = NumberAt(engine_->CurrentCase(), key)) {
+      v = *value;
+    } else if (std::isfinite(s.diagnostics.Get(name))) {
       v = s.diagnostics.Get(name);
-    else
+    } else {
       return false;
+    }
     return true;
   }
 

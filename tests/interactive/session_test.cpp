@@ -54,12 +54,15 @@ TEST(Session, SliderReachesTheEngineAndTheDropPullsBack) {
   const Result r = RunScript("slider", R"(
 load CASE time.output_interval=2e-5
 set "Damping" 10000
+expect damping.rate == 10000
 click "Play"
 wait t=0.2e-3
-expect engine.contact_angle == 60
+expect surface.contact_angle == 60
+expect walls.bottom.contact_angle == 60
 expect contact_length > 0.2e-3
 drag "Contact angle" 120
-expect engine.contact_angle == 120
+expect surface.contact_angle == 120
+expect walls.left.contact_angle == 120
 expect "Contact angle" == 120
 wait t=0.4e-3
 expect contact_length < 0.17e-3
