@@ -12,7 +12,7 @@ endfunction()
 # The libraries the targets call are built instrumented too (coverage and ASan), in this
 # build tree only.
 set(instrumented -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
-foreach(lib droplab_engine droplab_case droplab_session_script)
+foreach(lib droplab_engine droplab_case droplab_session_script droplab_shell_words)
   target_compile_options(${lib} PRIVATE ${instrumented})
 endforeach()
 
@@ -21,6 +21,9 @@ target_link_libraries(fuzz_case_file PRIVATE droplab_case)
 
 droplab_fuzzer(fuzz_session_script session_script_fuzzer.cpp)
 target_link_libraries(fuzz_session_script PRIVATE droplab_session_script)
+
+droplab_fuzzer(fuzz_shell_words shell_words_fuzzer.cpp)
+target_link_libraries(fuzz_shell_words PRIVATE droplab_shell_words)
 
 droplab_fuzzer(fuzz_state_file state_file_fuzzer.cpp)
 target_link_libraries(fuzz_state_file PRIVATE droplab_case)

@@ -48,7 +48,8 @@ droplab_test(interactive_tests interactive/session_script_test.cpp interactive/p
   LIBS droplab_interactive droplab_test_movie PkgConfig::STB)
 
 droplab_test(cli_tests cli/check_test.cpp cli/record_test.cpp cli/compare_test.cpp cli/help_test.cpp
-  cli/interrupt_test.cpp cli/plot_test.cpp cli/sweep_test.cpp LIBS droplab_cli droplab_test_movie PkgConfig::STB)
+  cli/interrupt_test.cpp cli/plot_test.cpp cli/sweep_test.cpp cli/shell_words_test.cpp
+  LIBS droplab_cli droplab_shell_words droplab_test_movie PkgConfig::STB)
 # The interrupt tests run the real program in a child process.
 target_compile_definitions(cli_tests PRIVATE DROPLAB_BIN="$<TARGET_FILE:droplab>")
 add_dependencies(cli_tests droplab)

@@ -62,6 +62,7 @@ int Sweep(const SweepOptions& o) {
       }
     }
     const std::string dir = Absolute(o.out.empty() ? "out/sweep-" + name : o.out);
+    if (o.slurm) CheckSlurmDirectives(o, dir);
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) throw InputError(dir + ": cannot create the sweep's folder: " + ec.message());

@@ -1,22 +1,83 @@
 #include "app/cli/sweep_slurm.h"
 
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
 
+#include "app/case/input_error.h"
 #include "app/case/outputs.h"
 #include "app/case/run_driver.h"
+#include "app/cli/shell_words.h"
 #include "app/cli/sweep_collect.h"
 #include "app/cli/sweep_local.h"
+
+extern char** environ;
 
 namespace droplab {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// Runs `argv` (no shell between: no word of it is read as shell syntax) and returns its exit
+// status (-1 when it did not exit) and the first line it wrote to stdout.
+int RunForFirstLine(std::vector<std::string> argv, std::string& line) {
+  int fds[2];
+  if (pipe(fds) != 0)
+    throw std::runtime_error(std::string("cannot start sbatch: ") + std::strerror(errno));
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  posix_spawn_file_actions_adddup2(&files, fds[1], STDOUT_FILENO);
+  posix_spawn_file_actions_addclose(&files, fds[0]);
+  posix_spawn_file_actions_addclose(&files, fds[1]);
+  std::vector<char*> args;
+  for (std::string& a : argv) args.push_back(a.data());
+  args.push_back(nullptr);
+  pid_t pid = 0;
+  const int err = posix_spawn(&pid, args[0], &files, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&files);
+  close(fds[1]);
+  if (err != 0) {
+    close(fds[0]);
+    throw std::runtime_error(argv[0] + ": cannot start sbatch: " + std::strerror(err));
+  }
+  std::string out;
+  char buf[256];
+  for (ssize_t n; (n = read(fds[0], buf, sizeof buf)) != 0;) {
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) break;
+    if (out.size() < 4096) out.append(buf, static_cast<size_t>(n));
+  }
+  close(fds[0]);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  line = out.substr(0, out.find('\n'));
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
+void CheckSlurmDirectives(const SweepOptions& o, const std::string& dir) {
+  const struct {
+    const char* what;
+    const std::string& value;
+  } directives[] = {
+      {"the output folder (--out)", dir}, {"--partition", o.partition}, {"--time", o.time_limit}};
+  for (const auto& d : directives)
+    if (const std::optional<std::string> problem = SlurmDirectiveProblem(d.value))
+      throw InputError(std::string("--slurm: ") + d.what + " \"" + d.value + "\" holds " +
+                       *problem + ", which the job script's #SBATCH lines cannot carry; " +
+                       "choose one without it");
+}
 
 std::string FindOnPath(const std::string& program) {
   const char* path = std::getenv("PATH");
@@ -64,7 +125,7 @@ int SubmitSweepToSlurm(const SweepOptions& o, const std::string& sbatch,
     s << "  " << k << ")";
     for (const std::string& a :
          SweepRunArgs(self, case_path, r, dir + "/" + r.name, std::to_string(threads)))
-      s << " '" << a << "'";
+      s << " " << ShellQuote(a);
     s << " ;;\n";
   }
   s << "  *) echo \"no run $SLURM_ARRAY_TASK_ID\" >&2; exit 1 ;;\nesac\n";
@@ -72,19 +133,13 @@ int SubmitSweepToSlurm(const SweepOptions& o, const std::string& sbatch,
   WriteFileAtomically(script, s.str());
   WriteSweepCsv(dir);  // every run "missing" or done, until --collect
 
-  const std::string command = "'" + sbatch + "' --parsable '" + script + "'";
-  std::FILE* p = popen(command.c_str(), "r");
-  if (!p) throw std::runtime_error("cannot start sbatch");
-  char buf[256] = {0};
-  const bool got = std::fgets(buf, sizeof buf, p) != nullptr;
-  const int status = pclose(p);
-  if (!got || status != 0) {
-    std::fprintf(stderr, "droplab: sbatch refused %s (exit %d)\n", script.c_str(),
-                 WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+  std::string job;
+  const int status = RunForFirstLine({sbatch, "--parsable", script}, job);
+  if (status != 0 || job.empty()) {
+    std::fprintf(stderr, "droplab: sbatch refused %s (exit %d)\n", script.c_str(), status);
     return kExitError;
   }
-  std::string job = buf;
-  job = job.substr(0, job.find_first_of(";\n"));
+  job = job.substr(0, job.find(';'));  // "id;cluster" on a federation
   std::fprintf(stderr,
                "sweep: submitted job array %s, %zu tasks of %d thread%s; when they are done, "
                "droplab sweep --collect %s builds %s/sweep.csv\n",

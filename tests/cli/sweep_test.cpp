@@ -152,6 +152,64 @@ TEST(Sweep, StoppedBySigintItKeepsWhatIsDone) {
   EXPECT_EQ(rows[2].rfind("1e-2,1e-5,interrupted,", 0), 0u) << rows[2];
 }
 
+// A stand-in for sbatch in folder `bin`: it keeps its arguments in bin/args, one a line, and
+// answers with a job id as `sbatch --parsable` does.
+void FakeSbatch(const fs::path& bin) {
+  fs::create_directories(bin);
+  const fs::path p = bin / "sbatch";
+  // PATH holds bin alone: the script uses the shell's built-ins only.
+  std::ofstream(p) << "#!/bin/sh\nprintf '%s\\n' \"$@\" > \"${0%/*}/args\"\necho 4242\n";
+  fs::permissions(p, fs::perms::owner_all);
+}
+
+// Runs `script` with bash in folder `cwd` as Slurm runs array task 0; returns bash's exit code.
+int RunAsTaskZero(const fs::path& script, const fs::path& cwd) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, 1);
+    dup2(null, 2);
+    if (chdir(cwd.c_str()) != 0) _exit(126);
+    setenv("SLURM_ARRAY_TASK_ID", "0", 1);
+    execl("/bin/bash", "bash", script.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return Wait(pid);
+}
+
+// A folder name that a shell would run (README, Studies): refused when an #SBATCH line cannot
+// carry it, and otherwise written into the job script as words bash never reads as syntax.
+TEST(Sweep, NoWordOfTheSlurmScriptRunsAsACommand) {
+  const fs::path root = test::TempOut("sweep_quoting");
+  FakeSbatch(root / "bin");
+  const std::string wetting = test::CasePath("wetting");
+  const fs::path cwd = fs::current_path();
+
+  const fs::path quoted = root / "r'x;touch PWNED;'";
+  std::vector<std::string> args = {"sweep",   wetting, "--set",        "surface.contact_angle=60",
+                                   "--slurm", "--out", quoted.string()};
+  args.insert(args.end(), kShort.begin(), kShort.end());
+  Ran r = RunDroplab(args, (root / "bin").c_str());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("cannot carry"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(quoted));                 // refused before anything was written
+  EXPECT_FALSE(fs::exists(root / "bin" / "args"));  // sbatch was not started
+
+  // No blank (an #SBATCH line cannot carry one), but three commands a shell would run.
+  const fs::path odd = root / "a$(touch${IFS}PWNED);touch${IFS}PWNED2;`touch${IFS}PWNED3`b";
+  args[6] = odd.string();
+  r = RunDroplab(args, (root / "bin").c_str());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(Slurp((root / "bin" / "args").string()),
+            "--parsable\n" + (odd / "sweep.sbatch").string() + "\n");
+  EXPECT_EQ(RunAsTaskZero(odd / "sweep.sbatch", root), 0);
+  EXPECT_TRUE(fs::exists(odd / "surface.contact_angle=60,time.end=2e-5,time.output_interval=1e-5" /
+                         "series.csv"));
+  for (const fs::path& where : {root, cwd, odd})
+    for (const char* name : {"PWNED", "PWNED2", "PWNED3"})
+      EXPECT_FALSE(fs::exists(where / name)) << where / name;
+}
+
 TEST(Sweep, BadInputIsRefusedBeforeAnyRun) {
   const fs::path out = test::TempOut("sweep_bad");
   const std::string wetting = test::CasePath("wetting");
