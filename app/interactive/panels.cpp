@@ -1,5 +1,6 @@
 #include "app/interactive/panels.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -7,6 +8,7 @@
 #include <memory>
 
 #include "app/case/case_file.h"
+#include "app/case/shown_wall.h"
 
 namespace droplab {
 namespace {
@@ -47,6 +49,8 @@ void Panels::ResetTo(const std::string& case_path, const std::vector<std::string
       sliders_[k.path] = HasElement(c.params, k)
                              ? static_cast<float>(std::get<double>(k.get(c, 0)) * k.widget->scale)
                              : 0.0f;
+  selected_wall_ = kLeft;
+  while (selected_wall_ < kTop && !c.params.walls[selected_wall_].present) ++selected_wall_;
   frame_interval_ = c.run.output_interval;
   frame_interval_ms_ = static_cast<float>(frame_interval_ * 1e3);
   plots_.Clear();
@@ -190,10 +194,34 @@ void Panels::CasePanel() {
 void Panels::ParametersPanel() {
   BeginWindow("Parameters", false);
   ImGui::PushItemWidth(240);
+  if (WallsDiffer(case_.params)) WallSelector();
   for (const Key& k : CaseKeys())
-    if (k.widget && (!k.shown || k.shown(case_.params))) ParameterSlider(k);
+    if (k.widget && (!k.shown || k.shown(case_.params)) && OnSelectedWall(k)) ParameterSlider(k);
   ImGui::PopItemWidth();
   EndWindow(false);
+}
+
+void Panels::WallSelector() {
+  const auto name = [](int side) {
+    std::string n = kSideNames[side];
+    n[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(n[0])));
+    return n;
+  };
+  if (ImGui::BeginCombo("Wall", name(selected_wall_).c_str())) {
+    for (int side = 0; side < 4; ++side) {
+      if (!case_.params.walls[side].present) continue;
+      if (ImGui::Selectable(name(side).c_str(), side == selected_wall_)) selected_wall_ = side;
+      Track(name(side), name(side));
+    }
+    ImGui::EndCombo();
+  }
+  Track("Wall", name(selected_wall_));
+}
+
+// A key of one wall ("walls.left.contact_angle") is shown for the selected wall only.
+bool Panels::OnSelectedWall(const Key& k) const {
+  if (k.path.rfind("walls.", 0) != 0) return true;
+  return k.path.rfind(std::string("walls.") + kSideNames[selected_wall_] + ".", 0) == 0;
 }
 
 // One slider of the parameter table. A live key acts on the running simulation as it is dragged

@@ -33,6 +33,9 @@ struct RecordSettings {
   int fps = 30;
 };
 
+// The smallest frame that holds every panel of any case (tests/interactive/panels_test.cpp).
+inline constexpr int kPanelsWidth = 1280, kPanelsHeight = 720;
+
 class Panels {
  public:
   Panels(EngineThread& engine, View& view);
@@ -74,6 +77,8 @@ class Panels {
   void TrackSlider(const std::string& label, const std::string& value, float v_min, float v_max);
   void Send(const EngineCommand& c);
   void ParameterSlider(const Key& key);
+  void WallSelector();
+  bool OnSelectedWall(const Key& key) const;
   void Load(const std::string& path, const std::vector<std::string>& overrides);
   void CasePanel();
   void ParametersPanel();
@@ -96,6 +101,9 @@ class Panels {
   std::map<std::string, EngineCommand> live_;
   // The Parameters panel's sliders, by key, in shown units (the table's widget scale).
   std::map<std::string, float> sliders_;
+  // Where the walls differ, the one wall whose sliders the Parameters panel shows (its "Wall"
+  // box): twelve sliders of four walls pushed the panels below them out of a 1280x720 frame.
+  int selected_wall_ = kLeft;
   char case_file_[256] = "";
   float until_ms_ = 0;
   float frame_interval_ms_ = 0;  // as shown

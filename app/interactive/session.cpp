@@ -102,10 +102,13 @@ class Session {
     const auto it = panels_->widgets().find(label);
     if (it == panels_->widgets().end()) Fail("no widget \"" + label + "\" on screen");
     const WidgetInfo& w = it->second;
-    if (w.min.x < 0 || w.min.y < 0 || w.max.x > view_.width || w.max.y > view_.height)
+    if (w.min.x < 0 || w.min.y < 0 || w.max.x > view_.width || w.max.y > view_.height) {
+      const bool small = view_.width < kPanelsWidth || view_.height < kPanelsHeight;
       Fail("widget \"" + label + "\" lies outside the " + std::to_string(view_.width) + "x" +
-           std::to_string(view_.height) +
-           " frame: the panels need a larger --size (1280x720 holds them all)");
+           std::to_string(view_.height) + " frame" +
+           (small ? ": the panels need a larger --size (1280x720 holds them all)"
+                  : " (a defect: the panels are meant to fit 1280x720; please report the case)"));
+    }
     return w;
   }
 

@@ -7,7 +7,10 @@
 #include <imgui.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <functional>
 #include <map>
+#include <vector>
 
 #include "app/case/case_file.h"
 #include "app/case/parameter_table.h"
@@ -22,21 +25,27 @@ std::string Shown(double v) {
   return buf;
 }
 
-// Draws the panels once for a case and returns the labels of the widgets shown.
-std::map<std::string, WidgetInfo> DrawnWidgets(const Case& c, EngineThread& engine) {
+// Draws the panels for a case in a 1280x720 frame and returns the widgets shown, by label:
+// twice (auto-sized windows take their size on their second frame), after `between`.
+std::map<std::string, WidgetInfo> DrawnWidgets(
+    const Case& c, EngineThread& engine,
+    const std::function<void(Panels&)>& between = [](Panels&) {}) {
   View view;
   Panels panels(engine, view);
   panels.ResetTo(c.path, {}, c);
+  between(panels);
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;
-  io.DisplaySize = ImVec2(1280, 720);
+  io.DisplaySize = ImVec2(kPanelsWidth, kPanelsHeight);
   unsigned char* pixels = nullptr;
   int w = 0, h = 0;
   io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
-  ImGui::NewFrame();
-  panels.Draw(engine.Status(), Diagnostics{});
-  ImGui::Render();
+  for (int frame = 0; frame < 2; ++frame) {
+    ImGui::NewFrame();
+    panels.Draw(engine.Status(), Diagnostics{});
+    ImGui::Render();
+  }
   std::map<std::string, WidgetInfo> shown = panels.widgets();
   ImGui::DestroyContext();
   return shown;
@@ -80,13 +89,15 @@ TEST(Panels, WallsThatDifferGetTheirOwnSliders) {
   const std::map<std::string, WidgetInfo> shown = DrawnWidgets(c, engine);
   EXPECT_EQ(shown.count("Contact angle"), 0u);
   EXPECT_EQ(shown.count("Advancing angle"), 0u);
+  // One wall's three sliders at a time, the first wall's at first; the Wall box lists the rest.
+  EXPECT_EQ(shown.at("Wall").value, "Left");
   for (const char* side : {"Left", "Right", "Bottom", "Top"})
     for (const char* what : {" wall angle", " wall advancing", " wall receding"})
-      EXPECT_EQ(shown.count(std::string(side) + what), 1u) << side << what;
+      EXPECT_EQ(shown.count(std::string(side) + what), std::string(side) == "Left" ? 1u : 0u)
+          << side << what;
   EXPECT_EQ(shown.at("Left wall angle").value, "45");
   EXPECT_EQ(shown.at("Left wall advancing").value, "60");
   EXPECT_EQ(shown.at("Left wall receding").value, "45");  // no receding end: the static angle
-  EXPECT_EQ(shown.at("Bottom wall angle").value, "90");
 
   engine.Send({"walls.left.receding_angle", 30});
   engine.Send({"walls.bottom.contact_angle", 100});
@@ -104,6 +115,32 @@ TEST(Panels, WallsThatDifferGetTheirOwnSliders) {
   const std::map<std::string, WidgetInfo> one = DrawnWidgets(alike, alike_engine);
   EXPECT_EQ(one.count("Contact angle"), 1u);
   EXPECT_EQ(one.count("Left wall angle"), 0u);
+}
+
+// Every panel of every case shipped, and of a tank whose four walls all differ, lies inside a
+// 1280x720 frame (twelve per-wall sliders once pushed the View panel out of it).
+TEST(Panels, EveryCaseFitsTheFrame) {
+  std::vector<Case> cases;
+  for (const auto& e : std::filesystem::directory_iterator(
+           std::filesystem::path(test::CasePath("tank")).parent_path()))
+    if (e.path().extension() == ".toml") cases.push_back(LoadCase(e.path().string()));
+  ASSERT_GE(cases.size(), 8u);
+  cases.push_back(LoadCase(test::CasePath("tank"),
+                           {"walls.left.contact_angle=30", "walls.right.contact_angle=60",
+                            "walls.bottom.contact_angle=90", "walls.top.contact_angle=120",
+                            "surface.advancing_angle=130", "surface.receding_angle=20"}));
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.path);
+    EngineThread engine(c, /*start_paused=*/true);
+    const std::map<std::string, WidgetInfo> shown = DrawnWidgets(c, engine);
+    EXPECT_GT(shown.size(), 30u);
+    for (const auto& [label, w] : shown) {
+      EXPECT_GE(w.min.x, 0) << label;
+      EXPECT_GE(w.min.y, 0) << label;
+      EXPECT_LE(w.max.x, kPanelsWidth) << label;
+      EXPECT_LE(w.max.y, kPanelsHeight) << label;
+    }
+  }
 }
 
 // The body force slider moves the component along the drop's wall only: gravity.x for a drop on

@@ -262,5 +262,27 @@ TEST(Session, BadScriptsFailWithTheirLineAndLeaveAPlayableMovie) {
       << r.err;
 }
 
+// Where the walls differ, the Wall box picks the wall whose three sliders are shown; a slider
+// moves that wall alone (app/README.md's tank, walls at 45 and 90 degrees, as a user wrote it).
+TEST(Session, TheWallBoxPicksTheWallWhoseSlidersAreShown) {
+  const fs::path out = test::TempOut("session_walls");
+  const std::string tank = test::CasePath("tank");
+  const Result r = RunScript(
+      "walls",
+      "load " + tank +
+          R"( surface.contact_angle=45 walls.top.contact_angle=90 walls.bottom.contact_angle=90
+expect "Wall" == Left
+expect "Left wall angle" == 45
+select "Wall" "Top"
+expect "Top wall angle" == 90
+drag "Top wall angle" 100
+expect walls.top.contact_angle == 100
+expect walls.left.contact_angle == 45
+select "Mode" "normal"
+)",
+      out);
+  EXPECT_EQ(r.code, 0) << r.err;
+}
+
 }  // namespace
 }  // namespace droplab
