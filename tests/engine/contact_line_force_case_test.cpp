@@ -66,15 +66,15 @@ TEST(ContactLineForceRuns, TheWindowHoldsBelowTheFurmidgeLoadAndNotAbove) {
 }
 
 // The undamped drop with zeta = 0.3 Pa s against Blake's law for its cap (engine/spreading_law.h):
-// measured 2026-12-21, the largest deviation 3.21 % (README, Contact lines); tolerance that
-// plus kLengthMargin.
+// measured 2026-12-21, the largest deviation 3.21 % (README, Contact lines), pinned within the
+// length budget of support/pinned.h.
 TEST(ContactLineForceRuns, LineFrictionSpreadsTheDropAtBlakesLaw) {
   const ValidationRun& run = FindValidationRun("wetting_60_friction_force");
   RunSummary s;
   ASSERT_EQ(RunValidation(run, test::CasesDir(), test::TempOut(run.name), 0, s), 0) << s.message;
   const double deviation = Measured(s, "law_deviation");
   ::testing::Test::RecordProperty("law_deviation", std::to_string(deviation));
-  EXPECT_LE(deviation, 0.0321 + test::kLengthMargin);
+  EXPECT_NEAR(deviation, 0.0321, test::kLengthBudget);
 }
 
 }  // namespace

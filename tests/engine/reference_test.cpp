@@ -111,8 +111,17 @@ TEST(Reference, DropMatchesMethodAndTheIntegratedCap) {
 }
 
 TEST(Reference, LaplaceJumpOfThePaperDrop) {
-  // METHOD.md section 6: sigma / R = 841 Pa for R = 0.06 mm (sigma of the paper's oil-water pair).
-  EXPECT_NEAR(test::kSigma / (0.06 * kMm), 841.0, 0.5);
+  // METHOD.md section 6: sigma / R = 841 Pa for R = 0.06 mm (sigma of the paper's oil-water
+  // pair). The free drop of 452 lattice cells of 5 um (the disc of 12 spacings, pi 12^2 = 452.4)
+  // has R = 0.05998 mm.
+  Params p;
+  p.diagnostics = DiagnosticsKind::kFreeDrop;
+  p.sigma = test::kSigma;
+  p.dx = 5e-6;
+  const Diagnostics d = ReferenceAnswers(p, 452);
+  EXPECT_NEAR(AreaRadius(p, 452), 0.06 * kMm, 0.0005 * kMm);
+  EXPECT_NEAR(d.Get("pressure_jump"), 841.0, 1.0);
+  EXPECT_EQ(d.Get("deformation"), 0);
 }
 
 }  // namespace

@@ -1,8 +1,10 @@
 #pragma once
-// Physics tolerances pinned to what the validation runs measured: each quantity's tolerance
-// is its measured error plus a stated margin, so a regression of a percent fails instead of
-// hiding under a flat 5 %. Results are the same bytes on any thread count; the margins are for
-// the last bits of libm, which may differ between CPUs of this kind and grow over a run.
+// Physics results pinned to what the validation runs measured: each quantity's error against
+// its analytic answer must stay within a regression budget of the error pinned when the test
+// was written, in either direction, so a regression of a percent fails instead of hiding under
+// a flat 5 %, and so does a sign flip. Results are the same bytes on any thread count and
+// instruction path, so any move is a change of the method: the budget lets one that moves a
+// result by less than half a point pass without new pins; a larger one remakes them.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,8 +19,8 @@ namespace droplab::test {
 
 // Lengths: relative error (measured - reference) / |reference|, margin in percentage points.
 // Angles (names starting "angle"): the difference in degrees, margin in degrees.
-inline constexpr double kLengthMargin = 0.005;  // 0.5 percentage points
-inline constexpr double kAngleMargin = 0.5;     // degrees
+inline constexpr double kLengthBudget = 0.005;  // 0.5 percentage points
+inline constexpr double kAngleBudget = 0.5;     // degrees
 
 struct Pinned {
   const char* quantity;
@@ -28,18 +30,17 @@ struct Pinned {
 inline void ExpectWithinPinned(const RunSummary& s, const std::string& run,
                                const std::vector<Pinned>& pins) {
   for (const Pinned& p : pins) {
-    const double measured = Measured(s, p.quantity),
-                 reference = s.reference.Get(p.quantity);
+    const double measured = Measured(s, p.quantity), reference = s.reference.Get(p.quantity);
     const bool angle = std::string(p.quantity).rfind("angle", 0) == 0;
     const double error =
         angle ? measured - reference : (measured - reference) / std::abs(reference);
-    const double tolerance = std::abs(p.measured_error) + (angle ? kAngleMargin : kLengthMargin);
+    const double budget = angle ? kAngleBudget : kLengthBudget;
     ::testing::Test::RecordProperty(p.quantity, std::to_string(measured));
-    EXPECT_LE(std::abs(error), tolerance)
+    EXPECT_LE(std::abs(error - p.measured_error), budget)
         << run << " " << p.quantity << ": " << measured << " against " << reference << ", error "
         << (angle ? error : 100 * error) << (angle ? " deg" : " %") << "; measured "
         << (angle ? p.measured_error : 100 * p.measured_error) << (angle ? " deg" : " %")
-        << " when the tolerance was set";
+        << " when it was pinned";
   }
 }
 
