@@ -20,15 +20,14 @@ std::vector<ContactLine> ApplyHysteresis(const Params& p, const std::vector<int>
     line.pinned = line.imposed_deg == line.measured_deg;
   }
   // A pinned line holds the fluid of the first two layers across its particles' extent (and a
-  // spacing either side): held on the first alone, the line crept a spacing in 0.4 ms as
-  // particles of the second layer took their places.
+  // spacing either side): a hold on the first alone lets particles of the second layer take
+  // their places, and the line creeps.
   for (int i = 0; i < nf; ++i) {
     for (const ContactLine& line : lines) {
       if (!line.pinned) continue;
       const WallFrame f = FrameOf(p, line.side);
       const double along = s.pos[i][f.along()];
-      if (f.Distance(s.pos[i]) < 2 * p.dx && along > line.lo - p.dx &&
-          along < line.hi + p.dx) {
+      if (f.Distance(s.pos[i]) < 2 * p.dx && along > line.lo - p.dx && along < line.hi + p.dx) {
         held.push_back({i, line.side});
         break;
       }

@@ -20,10 +20,9 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 // along it of `at`, whose normal lies within 60 degrees of the line's `direction` (so that the
 // other side of a small drop is left out), is followed down to the wall on the circle of its
 // own curvature: on an arc, nhat . nhat_w falls by kappa v over a height v, so cos(theta) =
-// nhat . nhat_w - kappa v. The estimates are averaged, weighted by |n|. Near the wall the
-// interface bends towards the imposed angle, over more than the kernel's reach: read from 2h
-// to 2h + 6 dx, a drop receding at 100 degrees read 2 to 4 degrees below its fitted angle and
-// crept on, stopping 4 to 5 % short of its cap; from 2h + 2 dx to 2h + 14 dx, 2 % (README,
+// nhat . nhat_w - kappa v. The estimates are averaged, weighted by |n|. The band starts 2 dx
+// above the kernel's reach from the wall because the interface bends towards the imposed angle
+// over more than that reach, and reads the angle the drop's shape has above it (README,
 // Contact-angle hysteresis). NaN where no particle qualifies.
 double ArcAngle(const Params& p, const State& s, int side, double at, const Vec2& direction,
                 const Vec2& wall_normal) {

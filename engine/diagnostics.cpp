@@ -23,8 +23,7 @@ double LevelAt(const Solver& s, double x) {
   double y_prev = y_lo, c_prev = SampleColour(s, Vec2(x, y_lo));
   for (double y = y_lo + step; y <= y_hi + 1e-12 * step; y += step) {
     const double c = SampleColour(s, Vec2(x, y));
-    if (std::isfinite(c) && std::isfinite(c_prev) && (c - 0.5) * (c_prev - 0.5) <= 0 &&
-        c != c_prev)
+    if (std::isfinite(c) && std::isfinite(c_prev) && (c - 0.5) * (c_prev - 0.5) <= 0 && c != c_prev)
       return y_prev + (0.5 - c_prev) / (c - c_prev) * (y - y_prev);
     y_prev = y;
     c_prev = c;
@@ -57,8 +56,10 @@ Extent MainExtentAt(const Solver& s, const WallFrame& f, double across_coord) {
     const bool now = c >= 0.5;
     if (now != inside) {
       const double xc = x_prev + (0.5 - c_prev) / (c - c_prev) * (x - x_prev);
-      if (now) run.lo = xc;
-      else close_run(xc);
+      if (now)
+        run.lo = xc;
+      else
+        close_run(xc);
       inside = now;
     }
     x_prev = x;
@@ -179,9 +180,9 @@ double Diagnostics::Get(const std::string& name) const {
 
 double SampleColour(const Solver& solver, const Vec2& p,
                     const std::vector<std::uint8_t>* nonzero_cells) {
-  // On an exact arc a weighted mean read the tank's wall rise 6 % low at 30 degrees and 5 % at
-  // 60, and the 120 degree cap's contact length 3 % long; the fit has no such bias
-  // (tests/engine/diagnostics_test.cpp).
+  // A linear fit, not a weighted mean: where the neighbourhood is one-sided (at a wall) and the
+  // colour steep, a mean is biased towards the side with more particles; the fit reads an exact
+  // arc without bias (tests/engine/diagnostics_test.cpp).
   const std::optional<ColourFit> fit = FitColour(solver.state(), solver.grid(), solver.kernel(),
                                                  solver.params().h(), p, nonzero_cells);
   return fit ? fit->value : kNaN;
@@ -205,8 +206,7 @@ std::vector<Vec2> InterfacePoints(const Solver& solver, const Vec2& lo, const Ve
   std::vector<Vec2> pts;
   const auto edge = [&](int a, int b, const Vec2& pa, const Vec2& pb) {
     const double ca = c[a], cb = c[b];
-    if (!std::isfinite(ca) || !std::isfinite(cb) || (ca - 0.5) * (cb - 0.5) > 0 || ca == cb)
-      return;
+    if (!std::isfinite(ca) || !std::isfinite(cb) || (ca - 0.5) * (cb - 0.5) > 0 || ca == cb) return;
     pts.push_back(pa + (0.5 - ca) / (cb - ca) * (pb - pa));
   };
   for (int j = 0; j < ny; ++j) {

@@ -3,8 +3,8 @@
 // colour cbar, interpolated from the fluid particles by a linear least-squares fit.
 // Meniscus (tank): rise_left, rise_right, level_centre, relative to Params::meniscus_level. The
 //   level is found along the first and second fluid layers at each wall and extrapolated
-//   linearly to the wall plane, where the analytic answer is stated (on the first layer alone
-//   the 30 degree meniscus would read about 5 % low).
+//   linearly to the wall plane, where the analytic answer is stated (the first layer alone
+//   lies half a spacing off the wall, where a steep meniscus is already lower).
 // Drop (resting on the wall Params::diagnostics_wall; "left" and "right" as seen with the picture
 //   turned so that this wall is the floor: along +x on the bottom, -x on the top, -y on the left
 //   wall, +y on the right): contact_length from the main phase's extent along the first two fluid

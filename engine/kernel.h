@@ -8,15 +8,20 @@
 
 namespace droplab {
 
+// The shape's coefficients, named once: W below, and the smooth style's GLSL splat
+// (render/smooth_style.cpp), which is written from them, so the picture and the solver use one
+// kernel.
+inline constexpr double kSplineInnerQ2 = 1.5, kSplineInnerQ3 = 0.75, kSplineOuter = 0.25;
+
 // The kernel's W and dW/dr / r at r for 1 / h = inv_h and s = norm (CubicSpline2D below).
 inline void KernelWAndGradFactor(double inv_h, double norm, double r, double& w, double& f) {
   const double q = r * inv_h;
   if (q < 1.0) {
-    w = norm * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    w = norm * (1.0 - kSplineInnerQ2 * q * q + kSplineInnerQ3 * q * q * q);
     f = norm * inv_h * inv_h * (-3.0 + 2.25 * q);
   } else if (q < 2.0) {
     const double t = 2.0 - q;
-    w = norm * 0.25 * t * t * t;
+    w = norm * kSplineOuter * t * t * t;
     f = -norm * inv_h * 0.75 * t * t / r;
   } else {
     w = f = 0.0;
@@ -37,10 +42,10 @@ class CubicSpline2D {
 
   double W(double r) const {
     const double q = r * inv_h_;
-    if (q < 1.0) return norm_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    if (q < 1.0) return norm_ * (1.0 - kSplineInnerQ2 * q * q + kSplineInnerQ3 * q * q * q);
     if (q < 2.0) {
       const double t = 2.0 - q;
-      return norm_ * 0.25 * t * t * t;
+      return norm_ * kSplineOuter * t * t * t;
     }
     return 0.0;
   }

@@ -23,12 +23,11 @@
 // Monaghan 2000 with f_ij = W_ij / W(dx), R_i = eps |P_i - P_b| / rho_i^2 for either sign of
 // pressure (eps = Params::artificial_stress, 0.2). The background pressure is left out of it: it
 // is there to make the pressure term repel (above), and as eps P_b / rho^2 it would add a
-// stiffness of its own that holds contact lines back (the tank at P_b = 200 Pa: wall rise and
-// centre level up to 3.6 % short with it, within 1.8 % without).
+// stiffness of its own that holds contact lines back (README, Where the method differs).
 // On a lattice a smooth field R gives sum_j m_j f_ij^4 (R_i + R_j) grad_i W_ij = beta grad R,
 // beta = sum_j f^4 x_ij . grad W / sum_j x_ij . grad W (0.293 at h = 1.5 dx): the artificial
-// stress then carries eps beta = 6 % of every pressure gradient, so a drop holds its Laplace
-// jump with an EOS pressure 6 % low. Params::artificial_stress_gradient_free weighs the pairs by
+// stress then carries eps beta of every pressure gradient, so a drop holds its Laplace jump with
+// an EOS pressure that much low. Params::artificial_stress_gradient_free weighs the pairs by
 // f^4 - beta instead, beta summed over the initial square lattice: the pair force is still
 // antisymmetric (momentum is kept) and still repels a pair closer than dx (f > 1), a smooth
 // pressure field no longer feels it, and at the nearest-neighbour distance, where W'' = 0 for

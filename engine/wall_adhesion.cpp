@@ -94,10 +94,9 @@ void AssignWallColour(const Params& p, const CubicSpline2D& kernel, const Neighb
   // fluid layer: the fitted cbar at x gives the signed distance to its 0.5 level,
   // (cbar - 0.5) / |grad cbar|, and a cell one spacing wide on that line is that much plus one
   // half main phase. So the wall's colour follows the contact line continuously, not in whole
-  // particles (cut at 0.5 instead, with the wall particles summed into the curvature, the 120
-  // degree drop spreads to +5.9 % rather than +5.2 %, and the 30 degree tank stops at -0.9 %
-  // rather than +0.4 %). Far from the interface, and where a stray particle lifts cbar a little,
-  // the fraction is 0 or 1, so a lone main-phase particle on the wall is not widened into it.
+  // particles, which a cut at 0.5 would move it by (README, Where the method differs: Wall
+  // colour). Far from the interface, and where a stray particle lifts cbar a little, the
+  // fraction is 0 or 1, so a lone main-phase particle on the wall is not widened into it.
   const std::vector<std::uint8_t> nonzero_cells =
       grid.MarkCells([&](int j) { return !s.is_wall(j) && s.cbar[j] != 0; });
   const auto main_fraction_at = [&](int q) {

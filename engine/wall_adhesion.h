@@ -40,9 +40,9 @@ namespace droplab {
 // both ways along the wall), kept between steps like the pair candidates: every fluid particle
 // within the support plus the neighbour skin, ascending. Rebuilt, points and lists, when the
 // neighbour list rebuilds its candidates; whoever changes the walls' angles, which move the
-// points, clears it (Solver::SetContactAngle). A step's fits then filter a short list instead
-// of searching the grid and sorting (the tank's walls read water nearly everywhere, and their
-// fits were 30 % of its step).
+// points, clears it (Solver::SetParams). A step's fits then filter a short list instead of
+// searching the grid and sorting: the tank's walls read water nearly everywhere, so their fits
+// are a large part of its step (README, Speed).
 struct WallReadings {
   long long built_at_rebuild = -1;  // NeighbourList::rebuilds() when built
   std::vector<Vec2> points;         // 2 per wall particle; NaN where it reads straight ahead

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 #include <vector>
 
 #include "colour_maps.h"
+#include "engine/kernel.h"
 #include "gl_program.h"
 #include "overlays.h"
 
@@ -25,9 +27,18 @@ void main() {
   gl_PointSize = size;
   vvalue = value;
 })";
-// The 2D cubic spline, normalised so that it sums to about 1 over a lattice of spacing dx
-// (the caller's `norm`, dx^2 sigma / h^2).
-const char* kSplatFs = R"(#version 330 core
+// A GLSL float literal of `v` (one of the kernel's coefficients: short and exact in decimal).
+std::string Glsl(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  std::string s = buf;
+  return s.find_first_of(".e") == std::string::npos ? s + ".0" : s;
+}
+
+// The 2D cubic spline of engine/kernel.h, written from its coefficients, normalised so that it
+// sums to about 1 over a lattice of spacing dx (the caller's `norm`, dx^2 sigma / h^2).
+std::string SplatFs() {
+  return R"(#version 330 core
 in vec3 vvalue;
 uniform float norm;
 out vec4 frag;
@@ -35,9 +46,12 @@ void main() {
   float r = 4.0 * length(gl_PointCoord - vec2(0.5));  // in units of h
   if (r >= 2.0) discard;
   float t = 2.0 - r;
-  float w = norm * (r < 1.0 ? 1.0 - 1.5 * r * r + 0.75 * r * r * r : 0.25 * t * t * t);
+  float w = norm * (r < 1.0 ? 1.0 - )" +
+         Glsl(kSplineInnerQ2) + " * r * r + " + Glsl(kSplineInnerQ3) +
+         " * r * r * r : " + Glsl(kSplineOuter) + R"( * t * t * t);
   frag = vvalue.z > 0.5 ? vec4(0.0, 0.0, 0.0, w) : vec4(w * vvalue.x, w * vvalue.y, w, 0.0);
 })";
+}
 const char* kScreenVs = R"(#version 330 core
 layout(location = 0) in vec2 pos;
 void main() { gl_Position = vec4(pos, 0.0, 1.0); })";
@@ -104,7 +118,7 @@ float MapPosition(const Snapshot& s, int i, const View& v, const ColourScale& sc
 
 std::unique_ptr<SmoothStyle> SmoothStyle::Create() {
   std::unique_ptr<SmoothStyle> r(new SmoothStyle());
-  r->splat_ = CompileProgram(kSplatVs, kSplatFs);
+  r->splat_ = CompileProgram(kSplatVs, SplatFs().c_str());
   r->normalize_ = CompileProgram(kScreenVs, kNormalizeFs);
   bool ok = r->splat_ && r->normalize_;
   for (int mode = 0; mode < 3; ++mode) {

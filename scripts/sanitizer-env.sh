@@ -1,8 +1,8 @@
 # Sourced by the sanitizer scripts: where reports go and what is suppressed.
 # Reports are written to files (log_path) instead of stderr, so that a test that captures stderr
 # cannot swallow one; sanitizer_reports prints them all, and the script fails if there is any.
-# llvmpipe renders on the calling thread (LP_NUM_THREADS=0; the pixels do not change,
-# shared/notes/osmesa-imgui-ffmpeg.md), and OpenMP runs one thread: neither library is
+# llvmpipe renders on the calling thread (LP_NUM_THREADS=0; the pixels do not change), and
+# OpenMP runs one thread: neither library is
 # instrumented, so their worker threads are kept out instead of suppressed.
 reports_dir="$1"
 rm -rf "$reports_dir"

@@ -2,8 +2,8 @@
 // An H.264 / yuv420p MP4 (libavcodec, libavformat, libswscale; libx264 where the library has
 // it, else MPEG-4 part 2) at a fixed frame rate. Frames are RGBA, rows top to bottom, even width
 // and height. Close() flushes the encoder and writes the index: a movie is playable once closed,
-// and the destructor closes. The same frames give the same bytes (x264 pinned as the notes in
-// shared/notes/osmesa-imgui-ffmpeg.md say).
+// and the destructor closes. The same frames give the same bytes: x264's thread count and
+// instruction set are fixed (mp4_writer.cpp), since its output depends on them.
 #include <cstdint>
 #include <memory>
 #include <string>

@@ -409,8 +409,8 @@ std::vector<Key> MakeKeys() {
               "true weighs the artificial stress by f^4 - beta, beta the share of f^4 that "
               "answers a smooth pressure field on the lattice (0.293 at h = 1.5 dx), so that it "
               "resists clumping but carries none of the pressure gradient; false is the paper's "
-              "f^4, which carries 6 % of it (the Laplace jump then reads 5 % low; README, Where "
-              "the method differs)",
+              "f^4, which carries eps beta of it, so that a drop's Laplace jump reads low (README, "
+              "Where the method differs)",
               [](Case& c) -> bool& { return c.params.artificial_stress_gradient_free; }));
   // The body force along the drop's wall is a slider, live: a class sees the drop hold, then
   // slide past the threshold (README, Body forces). +-40,000 m/s^2 is about four times the

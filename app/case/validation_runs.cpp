@@ -73,7 +73,7 @@ const std::vector<ValidationRun>& ValidationRuns() {
     for (int a : {30, 60, 90, 120, 150})
       r.push_back(at_twice_resolution(FindIn(r, "wetting_" + std::to_string(a)), "2.5e-6"));
     // The paper's drops undamped to 2 ms, the last 0.5 ms averaged: what the movies show, and
-    // what ../shared/reference/vof's interFoam runs compare with (about 40 s each).
+    // what the README's interFoam runs of the same drops compare with (about 40 s each).
     for (int a : {60, 120}) {
       const std::string s = std::to_string(a);
       r.push_back({"wetting_" + s + "_undamped",

@@ -4,8 +4,8 @@
 #include "app/cli/command_line.h"
 
 int main(int argc, char** argv) {
-  // llvmpipe allocates and frees large buffers every frame; keeping them off mmap halves the
-  // frame time at 100k particles (shared/notes/osmesa-imgui-ffmpeg.md).
+  // llvmpipe allocates and frees large buffers every frame: kept off mmap, they are reused
+  // instead of mapped and zeroed anew each frame.
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   return droplab::Main(argc, argv);
 }
