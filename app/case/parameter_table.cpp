@@ -123,14 +123,10 @@ Key WithWidget(Key k, Widget w, std::function<void(Params&, double)> live = null
   return k;
 }
 
-std::vector<Key> MakeKeys() {
+// The fluid box and its periodic axes.
+void DomainKeys(std::vector<Key>& k) {
   using N = Need;
-  std::vector<Key> k;
   const auto add = [&](Key key) { k.push_back(std::move(key)); };
-
-  // Keys are read in this order, so it matters where one key's value depends on another's:
-  // phases before the keys that name them, surface.contact_angle (every wall) before each
-  // wall's own angle. The Parameters panel shows its sliders in this order too.
   add(NumberKey("domain.x_min", "m", N::kRequired, {},
                 "left edge of the fluid box (walls lie outside it)",
                 [](Case& c, int) -> double& { return c.params.domain_min.x(); }));
@@ -147,7 +143,12 @@ std::vector<Key> MakeKeys() {
         "periodic in " + x + " (no " + (axis ? "bottom or top" : "left or right") + " wall then)",
         [axis](Case& c) -> bool& { return c.params.periodic[axis]; }));
   }
+}
 
+// The liquids.
+void PhaseKeys(std::vector<Key>& k) {
+  using N = Need;
+  const auto add = [&](Key key) { k.push_back(std::move(key)); };
   {
     Key name = Basic("phases[].name", KeyType::kString, "",
                      "name used by fill, events and surface.main_phase", N::kRequired);
@@ -165,7 +166,12 @@ std::vector<Key> MakeKeys() {
                 [](Case& c, int e) -> double& { return c.params.phases[e].rest_density; }));
   add(NumberKey("phases[].viscosity", "Pa s", N::kRequired, Positive(), "dynamic viscosity",
                 [](Case& c, int e) -> double& { return c.params.phases[e].viscosity; }));
+}
 
+// The static angle and the hysteresis window of every wall, and sigma.
+void ContactAngleKeys(std::vector<Key>& k) {
+  using N = Need;
+  const auto add = [&](Key key) { k.push_back(std::move(key)); };
   {
     Key angle = NumberKey("surface.contact_angle", "deg", N::kRequired, Open(0, 180),
                           "static contact angle of every wall, through the main phase; "
@@ -216,6 +222,12 @@ std::vector<Key> MakeKeys() {
                            [](Case& c, int) -> double& { return c.params.sigma; }),
                  {"Surface tension", 0.001f, 0.2f, 1, "%.4f N/m"},
                  [](Params& p, double v) { p.sigma = v; }));
+}
+
+// How the surface force and the contact lines are modelled.
+void SurfaceKeys(std::vector<Key>& k) {
+  using N = Need;
+  const auto add = [&](Key key) { k.push_back(std::move(key)); };
   add(NumberKey("surface.turned_depth", "dx", N::kOptional, AtLeast(0),
                 "contact-line fluid particles closer than this to a wall get the contact-angle "
                 "normal: 1 turns the first fluid layer only, 3 (= 2h / dx) all within 2h as in "
@@ -252,7 +264,12 @@ std::vector<Key> MakeKeys() {
   add(PhaseKey("surface.main_phase",
                "the phase with colour 1; contact angles are measured through it",
                [](Case& c, int) -> int& { return c.params.main_phase; }));
+}
 
+// Each wall: its layers, and its own angle and window.
+void WallKeys(std::vector<Key>& k) {
+  using N = Need;
+  const auto add = [&](Key key) { k.push_back(std::move(key)); };
   for (int s = 0; s < 4; ++s) {
     const std::string side = kSideNames[s];
     Key layers =
@@ -305,7 +322,12 @@ std::vector<Key> MakeKeys() {
       add(window);
     }
   }
+}
 
+// The regions the lattice is filled with.
+void FillKeys(std::vector<Key>& k) {
+  using N = Need;
+  const auto add = [&](Key key) { k.push_back(std::move(key)); };
   add(PhaseKey("fill[].phase",
                "phase given to the lattice cells inside the region; later regions override "
                "earlier ones, cells in none stay empty",
@@ -347,7 +369,12 @@ std::vector<Key> MakeKeys() {
                   std::string("semi-axis along ") + (axis ? "y" : "x"),
                   [axis](Case& c, int e) -> double& { return c.params.fills[e].radii[axis]; }),
         "required for an ellipse"));
+}
 
+// How far the case runs, its outputs and its step.
+void TimeKeys(std::vector<Key>& k) {
+  using N = Need;
+  const auto add = [&](Key key) { k.push_back(std::move(key)); };
   add(NumberKey("time.end", "s", N::kRequired, Positive(), "simulated time at which the run stops",
                 [](Case& c, int) -> double& { return c.run.t_end; }));
   add(NumberKey("time.output_interval", "s", N::kRequired, Positive(),
@@ -358,7 +385,12 @@ std::vector<Key> MakeKeys() {
                 "is 1.86, and above 0.4 the density error grows (README, \"Where the method "
                 "differs\")",
                 [](Case& c, int) -> double& { return c.params.acoustic_cfl; }));
+}
 
+// The shear events.
+void EventKeys(std::vector<Key>& k) {
+  using N = Need;
+  const auto add = [&](Key key) { k.push_back(std::move(key)); };
   add(NumberKey("events[].time", "s", N::kRequired, AtLeast(0), "when the event happens",
                 [](Case& c, int e) -> double& { return c.params.events[e].time; }));
   add(ChoiceKey<ShearKind>(
@@ -387,7 +419,12 @@ std::vector<Key> MakeKeys() {
                 "shear_drive: how fast the pulled fluid is brought to the profile (the time step "
                 "is at most 0.5 / rate)",
                 [](Case& c, int e) -> double& { return c.params.events[e].rate; }));
+}
 
+// The equation of state and the artificial stress.
+void EosKeys(std::vector<Key>& k) {
+  using N = Need;
+  const auto add = [&](Key key) { k.push_back(std::move(key)); };
   add(WithDefault(
       NumberKey("eos.sound_speed", "m/s", N::kOptional, Positive(),
                 "artificial sound speed c0; left out, v_max is the larger of the capillary speed "
@@ -412,6 +449,12 @@ std::vector<Key> MakeKeys() {
               "f^4, which carries eps beta of it, so that a drop's Laplace jump reads low (README, "
               "Where the method differs)",
               [](Case& c) -> bool& { return c.params.artificial_stress_gradient_free; }));
+}
+
+// The body force and the drag.
+void BodyForceKeys(std::vector<Key>& k) {
+  using N = Need;
+  const auto add = [&](Key key) { k.push_back(std::move(key)); };
   // The body force along the drop's wall is a slider, live: a class sees the drop hold, then
   // slide past the threshold (README, Body forces). +-40,000 m/s^2 is about four times the
   // paper's drop's 2D Furmidge threshold for a window of 30 degrees.
@@ -466,13 +509,23 @@ std::vector<Key> MakeKeys() {
   add(WithDefault(NumberKey("damping.until", "s", N::kOptional, {}, "the drag acts while t < until",
                             [](Case& c, int) -> double& { return c.params.damping_until; }),
                   "time.end"));
+}
 
+// The lattice.
+void ParticleKeys(std::vector<Key>& k) {
+  using N = Need;
+  const auto add = [&](Key key) { k.push_back(std::move(key)); };
   add(WithWidget(NumberKey("particles.dx", "m", N::kRequired, Positive(), "initial lattice spacing",
                            [](Case& c, int) -> double& { return c.params.dx; }),
                  {"Spacing", 2.0f, 20.0f, 1e6, "%.2f um"}));
   add(NumberKey("particles.h_over_dx", "", N::kOptional, Closed(1, 3), "smoothing length over dx",
                 [](Case& c, int) -> double& { return c.params.h_over_dx; }));
+}
 
+// What is measured.
+void DiagnosticsKeys(std::vector<Key>& k) {
+  using N = Need;
+  const auto add = [&](Key key) { k.push_back(std::move(key)); };
   add(ChoiceKey<DiagnosticsKind>(
       "diagnostics.kind", N::kOptional, {"none", "meniscus", "drop", "free_drop"},
       "\"meniscus\" (tank: rise_left, rise_right, level_centre), \"drop\" (drop on the wall "
@@ -493,7 +546,12 @@ std::vector<Key> MakeKeys() {
   add(NumberKey("diagnostics.equilibrium_fraction", "", N::kOptional, Range{0, 1, true, false},
                 "last part of the run averaged into summary.json's equilibrium",
                 [](Case& c, int) -> double& { return c.run.equilibrium_fraction; }));
+}
 
+// What is written, and what a case may cost.
+void OutputKeys(std::vector<Key>& k) {
+  using N = Need;
+  const auto add = [&](Key key) { k.push_back(std::move(key)); };
   add(BoolKey("output.vtk",
               "also write, at every row of series.csv, the particles as vtk/particles_NNNNNN.vtp "
               "and the collection particles.pvd in the output folder, for ParaView (README, "
@@ -512,6 +570,26 @@ std::vector<Key> MakeKeys() {
     };
     add(memory);
   }
+}
+
+std::vector<Key> MakeKeys() {
+  std::vector<Key> k;
+  // Keys are read in this order, so it matters where one key's value depends on another's:
+  // phases before the keys that name them, surface.contact_angle (every wall) before each
+  // wall's own angle. The Parameters panel shows its sliders in this order too.
+  DomainKeys(k);
+  PhaseKeys(k);
+  ContactAngleKeys(k);
+  SurfaceKeys(k);
+  WallKeys(k);
+  FillKeys(k);
+  TimeKeys(k);
+  EventKeys(k);
+  EosKeys(k);
+  BodyForceKeys(k);
+  ParticleKeys(k);
+  DiagnosticsKeys(k);
+  OutputKeys(k);
   return k;
 }
 
