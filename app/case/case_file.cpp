@@ -273,9 +273,8 @@ void CheckInside(const std::string& file, const toml::node* n, const std::string
              std::to_string(p.domain_max.y()) + "] m");
 }
 
-// What one key cannot say alone: the box and its walls, the regions for their shapes, the
-// defaults that follow from other keys.
-void CheckTogether(const std::string& file, const toml::table& root, Params& p) {
+// The box and its walls: sizes, layers, periodic axes.
+void CheckBox(const std::string& file, const toml::table& root, const Params& p) {
   if (!(p.domain_max.x() > p.domain_min.x()))
     Fail(file, At(root, "domain.x_max"), "domain.x_max", "expected a value above domain.x_min");
   if (!(p.domain_max.y() > p.domain_min.y()))
@@ -312,7 +311,10 @@ void CheckTogether(const std::string& file, const toml::table& root, Params& p) 
       Fail(file, At(root, max), max,
            "the box must hold a whole number of particles.dx; it holds " + std::to_string(cells));
   }
+}
 
+// Keys that need others: a ramp's order, the force model's friction, buoyancy's closed box.
+void CheckKeyPairs(const std::string& file, const toml::table& root, const Params& p) {
   if (p.GravityRamps() && p.gravity_ramp_end < p.gravity_ramp_start)
     Fail(file, At(root, "gravity.ramp_end"), "gravity.ramp_end",
          "expected a time at or after gravity.ramp_start (" + ShowNumber(p.gravity_ramp_start) +
@@ -327,7 +329,10 @@ void CheckTogether(const std::string& file, const toml::table& root, Params& p) 
         Fail(file, At(root, "gravity.form"), "gravity.form",
              std::string("\"buoyancy\" needs a closed box, but the ") + kSideNames[s] +
                  " side is open (no wall, not periodic): a free surface needs \"full\"");
+}
 
+// Each fill region has the keys of its shape and lies in the box.
+void CheckFills(const std::string& file, const toml::table& root, const Params& p) {
   const toml::array& fills = *root.get("fill")->as_array();
   for (size_t e = 0; e < p.fills.size(); ++e) {
     const toml::node& t = *fills.get(e);
@@ -352,16 +357,10 @@ void CheckTogether(const std::string& file, const toml::table& root, Params& p) 
       CheckInside(file, &t, "fill[]", p, r.centre - r.radii, r.centre + r.radii);
     }
   }
+}
 
-  // Sound speed: 10 v_max, the paper's rule for about 1 % density variation.
-  if (p.sound_speed == 0) {
-    double length = p.domain_max.x() - p.domain_min.x();
-    for (const FillRegion& r : p.fills)
-      if (r.shape != Shape::kRectangle) length = std::min(length, r.radii.minCoeff());
-    double v_max = std::sqrt(p.sigma / (p.MinRestDensity() * length));
-    for (const ShearEvent& e : p.events) v_max = std::max(v_max, std::abs(e.peak_speed));
-    p.sound_speed = 10 * v_max;
-  }
+// What the diagnostics need of the case.
+void CheckDiagnostics(const std::string& file, const toml::table& root, const Params& p) {
   if (p.diagnostics == DiagnosticsKind::kDrop && !p.walls[p.diagnostics_wall].present)
     Fail(file,
          At(root, "diagnostics.wall") ? At(root, "diagnostics.wall") : At(root, "diagnostics"),
@@ -372,6 +371,29 @@ void CheckTogether(const std::string& file, const toml::table& root, Params& p) 
   if (p.diagnostics == DiagnosticsKind::kMeniscus && At(root, "diagnostics.level") == nullptr)
     Fail(file, At(root, "diagnostics"), "diagnostics.level",
          "missing; expected a number (m) for a meniscus");
+}
+
+// The sound speed the case leaves out: 10 v_max, the paper's rule for about 1 % density
+// variation.
+void DefaultSoundSpeed(Params& p) {
+  if (p.sound_speed == 0) {
+    double length = p.domain_max.x() - p.domain_min.x();
+    for (const FillRegion& r : p.fills)
+      if (r.shape != Shape::kRectangle) length = std::min(length, r.radii.minCoeff());
+    double v_max = std::sqrt(p.sigma / (p.MinRestDensity() * length));
+    for (const ShearEvent& e : p.events) v_max = std::max(v_max, std::abs(e.peak_speed));
+    p.sound_speed = 10 * v_max;
+  }
+}
+
+// What one key cannot say alone: the box and its walls, the regions for their shapes, the
+// defaults that follow from other keys.
+void CheckTogether(const std::string& file, const toml::table& root, Params& p) {
+  CheckBox(file, root, p);
+  CheckKeyPairs(file, root, p);
+  CheckFills(file, root, p);
+  DefaultSoundSpeed(p);
+  CheckDiagnostics(file, root, p);
 }
 
 // Each wall's hysteresis window: its own ends, else the surface's, else its static angle; refused

@@ -64,96 +64,90 @@ State ReadStateFile(const std::string& path, const Params& p) {
   return ReadState(in, path, p);
 }
 
-State ReadState(std::istream& in, const std::string& path, const Params& p) {
-  struct Row {
-    Vec2 x, v, a;
-    double rho, cbar, curvature;
-    int phase;
-  };
-  struct WallAngle {
-    long long k;
-    double cos, sin;
-    std::string where;
-  };
-  std::vector<Row> rows;
-  std::vector<WallAngle> wall_angles;
+namespace {
+
+struct Row {
+  Vec2 x, v, a;
+  double rho, cbar, curvature;
+  int phase;
+};
+struct WallAngle {
+  long long k;
+  double cos, sin;
+  std::string where;
+};
+// What the lines before the header and the comments say.
+struct Header {
   double time = 0;
   long long step = 0;
-  bool have_header = false;
-  int columns = 10;
-  const double half = 0.5 * p.dx;
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
-    const std::string where = path + ":" + std::to_string(n) + ": ";
-    if (line.empty()) continue;
-    if (line[0] == '#') {
-      std::istringstream h(line.substr(1));
-      std::string key;
-      h >> key;
-      if (key == "time" && !(h >> time && std::isfinite(time) && time >= 0))
-        throw InputError(where + "expected '# time SECONDS', a time >= 0");
-      if (key == "step" && !(h >> step && step >= 0))
-        throw InputError(where + "expected '# step N', N >= 0");
-      if (key == "wall_angle") {
-        WallAngle a{-1, 0, 0, where};
-        std::string extra;
-        if (!(h >> a.k >> a.cos >> a.sin) || (h >> extra) || a.k < 0 ||
-            !(std::abs(a.cos) <= 1 && std::abs(a.sin) <= 1))
-          throw InputError(where +
-                           "expected '# wall_angle K COS SIN', K a wall particle's index >= 0 "
-                           "and COS, SIN in [-1, 1]");
-        wall_angles.push_back(a);
-      }
-      continue;
-    }
-    if (!have_header) {
-      if (line == kHeaderVersion1)
-        columns = 9;
-      else if (line != kHeader)
-        throw InputError(where + "expected the header " + kHeader);
-      have_header = true;
-      continue;
-    }
-    std::istringstream r(line);
-    std::string f[11];
-    int k = 0;
-    while (k < 11 && std::getline(r, f[k], ',')) ++k;
-    if (k != columns)
-      throw InputError(where + "expected " + std::to_string(columns) + " comma-separated values");
-    double v[10] = {};
-    for (int c = 0; c < columns; ++c)
-      if (c != 5 && !FiniteNumber(f[c], v[c]))
-        throw InputError(where + "expected a finite number in column " + std::to_string(c + 1) +
-                         ", got '" + f[c] + "'");
-    Row row;
-    row.x = Vec2(v[0], v[1]);
-    row.v = Vec2(v[2], v[3]);
-    row.rho = v[4];
-    row.a = Vec2(v[6], v[7]);
-    row.cbar = v[8];
-    row.curvature = v[9];
-    row.phase = -1;
-    for (size_t q = 0; q < p.phases.size(); ++q)
-      if (p.phases[q].name == f[5]) row.phase = static_cast<int>(q);
-    if (row.phase < 0) throw InputError(where + "no phase named \"" + f[5] + "\" in the case");
-    if (!(row.rho > 0)) throw InputError(where + "density must be positive");
-    // A particle inside a wall would stop the run at its first step.
-    const auto& w = p.walls;
-    if ((w[kLeft].present && row.x.x() < p.domain_min.x() - half) ||
-        (w[kRight].present && row.x.x() > p.domain_max.x() + half) ||
-        (w[kBottom].present && row.x.y() < p.domain_min.y() - half) ||
-        (w[kTop].present && row.x.y() > p.domain_max.y() + half))
-      throw InputError(where + "the particle lies inside a wall of the case");
-    rows.push_back(row);
-  }
-  if (!have_header || rows.empty()) throw InputError(path + ": no particles in the state file");
+  std::vector<WallAngle> wall_angles;
+};
 
+// A "# ..." line: the time, the step, or a wall particle's angle; others are comments.
+void ReadCommentLine(const std::string& line, const std::string& where, Header& header) {
+  std::istringstream h(line.substr(1));
+  std::string key;
+  h >> key;
+  if (key == "time" && !(h >> header.time && std::isfinite(header.time) && header.time >= 0))
+    throw InputError(where + "expected '# time SECONDS', a time >= 0");
+  if (key == "step" && !(h >> header.step && header.step >= 0))
+    throw InputError(where + "expected '# step N', N >= 0");
+  if (key == "wall_angle") {
+    WallAngle a{-1, 0, 0, where};
+    std::string extra;
+    if (!(h >> a.k >> a.cos >> a.sin) || (h >> extra) || a.k < 0 ||
+        !(std::abs(a.cos) <= 1 && std::abs(a.sin) <= 1))
+      throw InputError(where +
+                       "expected '# wall_angle K COS SIN', K a wall particle's index >= 0 "
+                       "and COS, SIN in [-1, 1]");
+    header.wall_angles.push_back(a);
+  }
+}
+
+// One particle's line of `columns` values (9 in version 1, without the curvature).
+Row ReadRow(const std::string& line, const std::string& where, int columns, const Params& p) {
+  std::istringstream r(line);
+  std::string f[11];
+  int k = 0;
+  while (k < 11 && std::getline(r, f[k], ',')) ++k;
+  if (k != columns)
+    throw InputError(where + "expected " + std::to_string(columns) + " comma-separated values");
+  double v[10] = {};
+  for (int c = 0; c < columns; ++c)
+    if (c != 5 && !FiniteNumber(f[c], v[c]))
+      throw InputError(where + "expected a finite number in column " + std::to_string(c + 1) +
+                       ", got '" + f[c] + "'");
+  Row row;
+  row.x = Vec2(v[0], v[1]);
+  row.v = Vec2(v[2], v[3]);
+  row.rho = v[4];
+  row.a = Vec2(v[6], v[7]);
+  row.cbar = v[8];
+  row.curvature = v[9];
+  row.phase = -1;
+  for (size_t q = 0; q < p.phases.size(); ++q)
+    if (p.phases[q].name == f[5]) row.phase = static_cast<int>(q);
+  if (row.phase < 0) throw InputError(where + "no phase named \"" + f[5] + "\" in the case");
+  if (!(row.rho > 0)) throw InputError(where + "density must be positive");
+  // A particle inside a wall would stop the run at its first step.
+  const double half = 0.5 * p.dx;
+  const auto& w = p.walls;
+  if ((w[kLeft].present && row.x.x() < p.domain_min.x() - half) ||
+      (w[kRight].present && row.x.x() > p.domain_max.x() + half) ||
+      (w[kBottom].present && row.x.y() < p.domain_min.y() - half) ||
+      (w[kTop].present && row.x.y() > p.domain_max.y() + half))
+    throw InputError(where + "the particle lies inside a wall of the case");
+  return row;
+}
+
+// The fluid of the file and the case's own walls, with the angles the file stored for them.
+State Assemble(const std::vector<Row>& rows, const Header& header, const Params& p) {
   const State walls = BuildInitialState(p);
   State s;
   const int nf = static_cast<int>(rows.size());
   s.Resize(nf + walls.n_wall(), nf);
-  s.time = time;
-  s.step = step;
+  s.time = header.time;
+  s.step = header.step;
   for (int i = 0; i < nf; ++i) {
     const Phase& ph = p.phases[rows[i].phase];
     s.pos[i] = rows[i].x;
@@ -182,7 +176,7 @@ State ReadState(std::istream& in, const std::string& path, const Params& p) {
   // lines set the angles afresh at every step, and the stored ones are what the first step's
   // wall colour reads. Elsewhere the wall keeps the case's static angle (a restart into a case
   // without lines).
-  for (const WallAngle& a : wall_angles) {
+  for (const WallAngle& a : header.wall_angles) {
     if (a.k >= walls.n_wall())
       throw InputError(a.where + "no wall particle " + std::to_string(a.k) +
                        " in the case (it has " + std::to_string(walls.n_wall()) + ")");
@@ -191,6 +185,33 @@ State ReadState(std::istream& in, const std::string& path, const Params& p) {
     s.wall_sin[a.k] = a.sin;
   }
   return s;
+}
+
+}  // namespace
+
+State ReadState(std::istream& in, const std::string& path, const Params& p) {
+  std::vector<Row> rows;
+  Header header;
+  bool have_header = false;
+  int columns = 10;
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    const std::string where = path + ":" + std::to_string(n) + ": ";
+    if (line.empty()) continue;
+    if (line[0] == '#') {
+      ReadCommentLine(line, where, header);
+    } else if (!have_header) {
+      if (line == kHeaderVersion1)
+        columns = 9;
+      else if (line != kHeader)
+        throw InputError(where + "expected the header " + kHeader);
+      have_header = true;
+    } else {
+      rows.push_back(ReadRow(line, where, columns, p));
+    }
+  }
+  if (!have_header || rows.empty()) throw InputError(path + ": no particles in the state file");
+  return Assemble(rows, header, p);
 }
 
 }  // namespace droplab
