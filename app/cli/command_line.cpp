@@ -289,6 +289,9 @@ void DeclareValidate(CLI::App& app, Commands& c) {
   s.add_option("--out", o.out, "output folder, one subfolder a run")->capture_default_str();
   AddSet(s, o.overrides);
   AddThreads(s, o.threads);
+  s.add_flag("--list", o.list,
+             "print each run (of NAME..., or all) as a Markdown table row, without running it: "
+             "its case, the run it starts from, its --set list, what it compares and why");
 }
 
 void DeclareSweep(CLI::App& app, Commands& c) {

@@ -11,6 +11,25 @@
 
 namespace droplab {
 
+namespace {
+
+std::string Joined(const std::vector<std::string>& words, const char* between) {
+  std::string s;
+  for (const std::string& w : words) s += (s.empty() ? "" : between) + w;
+  return s;
+}
+
+void PrintList(const std::vector<const ValidationRun*>& runs) {
+  std::printf("| run | case | starts from | --set | compared | why |\n");
+  std::printf("| --- | --- | --- | --- | --- | --- |\n");
+  for (const ValidationRun* r : runs)
+    std::printf("| %s | %s | %s | %s | %s | %s |\n", r->name.c_str(), r->case_name.c_str(),
+                r->restart_from.c_str(), Joined(r->overrides, " ").c_str(),
+                Joined(r->compared, ", ").c_str(), r->why.c_str());
+}
+
+}  // namespace
+
 int Validate(const ValidateOptions& o) {
   const std::string& cases = o.cases;
   const std::string& out = o.out;
@@ -19,6 +38,10 @@ int Validate(const ValidateOptions& o) {
   for (const std::string& name : o.names) chosen.push_back(&FindValidationRun(name));
   if (chosen.empty())
     for (const ValidationRun& r : ValidationRuns()) chosen.push_back(&r);
+  if (o.list) {
+    PrintList(chosen);
+    return 0;
+  }
 
   std::string accuracy =
       "| run | quantity | measured | reference | error |\n| --- | --- | --- | --- | --- |\n";

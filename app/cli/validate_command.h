@@ -12,6 +12,7 @@ struct ValidateOptions {
   std::vector<std::string> names;  // empty: every run
   // Applied after each run's own overrides: what a key does to the accuracy table.
   std::vector<std::string> overrides;
+  bool list = false;  // print what each run is instead of running them
 };
 
 // 0 when every run ran (whatever its accuracy), else the exit code of the last that failed.
