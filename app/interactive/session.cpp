@@ -89,7 +89,7 @@ class Session {
     io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);  // built before the first frame
     for (const ScriptLine& l : lines) {
       line_ = l.number;
-      if (Execute(l.words)) break;
+      if (Execute(l.command)) break;
     }
   }
 
@@ -173,53 +173,72 @@ class Session {
     Frame({});
   }
 
-  // Returns true on quit. The line's form was checked by ParseScript (session_script.h).
-  bool Execute(const std::vector<std::string>& w) {
-    const std::string& cmd = w[0];
-    if (cmd == "load") {
-      // The command line's --set overrides come after the script's, so they win.
-      std::vector<std::string> overrides(w.begin() + 2, w.end());
-      overrides.insert(overrides.end(), command_line_overrides_.begin(),
-                       command_line_overrides_.end());
-      Load(w[1], overrides);
-    } else if (cmd == "click") {
-      Click(w[1]);
+  // Each command of the script (session_script.h, which checked its form); true on quit.
+  bool Execute(const ScriptCommand& command) {
+    return std::visit([&](const auto& c) { return Do(c); }, command);
+  }
+  bool Do(const LoadCommand& c) {
+    // The command line's --set overrides come after the script's, so they win.
+    std::vector<std::string> overrides = c.overrides;
+    overrides.insert(overrides.end(), command_line_overrides_.begin(),
+                     command_line_overrides_.end());
+    Load(c.case_path, overrides);
+    return false;
+  }
+  bool Do(const ClickCommand& c) {
+    Click(c.label);
+    Frame({});
+    return false;
+  }
+  bool Do(const SetCommand& c) {
+    TypeInto(c.label, c.value);
+    return false;
+  }
+  bool Do(const DragCommand& c) {
+    Drag(c.label, c.value);
+    return false;
+  }
+  bool Do(const SelectCommand& c) {
+    Click(c.label);
+    Frame({});
+    Click(c.item);
+    Frame({});
+    return false;
+  }
+  bool Do(const WaitCommand& c) {
+    Wait(c);
+    return false;
+  }
+  bool Do(const ScreenshotCommand& c) {
+    Screenshot(c);
+    return false;
+  }
+  bool Do(const RecordCommand& c) {
+    if (c.start) {
+      RecordStart(c.file);
+    } else {
+      if (!recording()) Fail("record stop without record start");
+      Click("Stop recording");
       Frame({});
-    } else if (cmd == "set") {
-      TypeInto(w[1], w[2]);
-    } else if (cmd == "drag") {
-      Drag(w[1], std::strtod(w[2].c_str(), nullptr));
-    } else if (cmd == "select") {
-      Click(w[1]);
-      Frame({});
-      Click(w[2]);
-      Frame({});
-    } else if (cmd == "wait") {
-      Wait(w[1]);
-    } else if (cmd == "screenshot") {
-      Screenshot(w[1], w.size() == 3 ? w[2] : "");
-    } else if (cmd == "record") {
-      if (w[1] == "start") {
-        RecordStart(w[2]);
-      } else {
-        if (!recording()) Fail("record stop without record start");
-        Click("Stop recording");
-        Frame({});
-      }
-    } else if (cmd == "expect") {
-      Expect(w);
-    } else if (cmd == "mark") {
-      const EngineStatus s = engine_->Status();
-      marked_time_ = s.time;
-      marked_step_ = static_cast<double>(s.step);
-    } else if (cmd == "show") {
-      if (Widget("Panels in frames").value != w[2]) Click("Panels in frames");
-      Frame({});
-    } else if (cmd == "quit") {
-      return true;
     }
     return false;
   }
+  bool Do(const ExpectCommand& c) {
+    Expect(c);
+    return false;
+  }
+  bool Do(const MarkCommand&) {
+    const EngineStatus s = engine_->Status();
+    marked_time_ = s.time;
+    marked_step_ = static_cast<double>(s.step);
+    return false;
+  }
+  bool Do(const ShowPanelsCommand& c) {
+    if (Widget("Panels in frames").value != (c.on ? "on" : "off")) Click("Panels in frames");
+    Frame({});
+    return false;
+  }
+  bool Do(const QuitCommand&) { return true; }
 
   std::string Output(const std::string& name) const {
     const std::filesystem::path p = std::filesystem::path(out_) / name;
@@ -255,12 +274,12 @@ class Session {
     Frame({});  // auto-sized windows appear on their second frame
   }
 
-  void Wait(const std::string& what) {
-    if (what.rfind("frames=", 0) == 0) {
-      const long n = std::strtol(what.c_str() + 7, nullptr, 10);
-      for (int k = 0; k < n; ++k) Frame({});
-    } else if (what.rfind("t=", 0) == 0) {
-      const double t = std::atof(what.c_str() + 2);
+  void Wait(const WaitCommand& c) {
+    const std::string what = c.text;
+    if (c.until == WaitCommand::kFrames) {
+      for (long k = 0; k < c.frames; ++k) Frame({});
+    } else if (c.until == WaitCommand::kTime) {
+      const double t = c.time;
       if (t > t_end_ + 1e-12)
         Fail("wait " + what + " is past the case's time.end, " + std::to_string(t_end_) + " s");
       if (!panels_->playing())
@@ -269,7 +288,7 @@ class Session {
         if (!engine_->Status().error.empty()) Fail("the run blew up: " + engine_->Status().error);
         Frame({});
       }
-    } else if (what == "steady") {
+    } else {
       if (!panels_->playing())
         Fail("wait steady while paused would never end: click \"Play\" first");
       std::deque<double> recent;
@@ -314,9 +333,8 @@ class Session {
     return true;
   }
 
-  void Expect(const std::vector<std::string>& w) {
-    const std::string& name = w[1];
-    const std::string& op = w[2];
+  void Expect(const ExpectCommand& c) {
+    const std::string& name = c.name;
     double got = 0, want = 0;
     std::string shown;
     if (EngineValue(name, got)) {
@@ -324,49 +342,60 @@ class Session {
     } else {
       shown = Widget(name).value;
       if (!(std::istringstream(shown) >> got)) {
-        if (op != "==") Fail("only == compares text");
-        if (shown != w[3]) Fail("expected \"" + name + "\" == " + w[3] + ", it is " + shown);
+        if (c.op != ExpectCommand::kEqual) Fail("only == compares text");
+        if (shown != c.value) Fail("expected \"" + name + "\" == " + c.value + ", it is " + shown);
         return;
       }
     }
-    if (w[3] == "frame") {
-      want = snapshot_.time;  // the simulated time the current frame shows (its caption's)
-    } else if (w[3] == "mark") {
-      if (name == "time")
-        want = marked_time_;
-      else if (name == "step")
-        want = marked_step_;
-      else
-        Fail("mark holds only time and step");
-    } else if (!(std::istringstream(w[3]) >> want)) {
-      Fail("expected a number after " + op + ", got " + w[3]);
+    switch (c.against) {
+      case ExpectCommand::kFrame:
+        want = snapshot_.time;  // the simulated time the current frame shows (its caption's)
+        break;
+      case ExpectCommand::kMark:
+        if (name == "time")
+          want = marked_time_;
+        else if (name == "step")
+          want = marked_step_;
+        else
+          Fail("mark holds only time and step");
+        break;
+      case ExpectCommand::kNumber:
+        want = c.number;
+        break;
+      case ExpectCommand::kText:
+        Fail("expected a number after " + c.op_text + ", got " + c.value);
     }
     const double tol = 1e-9 * std::max(1.0, std::abs(want));
     bool ok = false;
-    if (op == "==")
-      ok = std::abs(got - want) <= tol;
-    else if (op == "<")
-      ok = got < want;
-    else if (op == ">")
-      ok = got > want;
-    else if (op == "<=")
-      ok = got <= want;
-    else if (op == ">=")
-      ok = got >= want;
-    else
-      Fail("unknown comparison " + op + "; expected ==, <, >, <= or >=");
-    if (!ok) Fail("expected " + name + " " + op + " " + w[3] + ", it is " + shown);
+    switch (c.op) {
+      case ExpectCommand::kEqual:
+        ok = std::abs(got - want) <= tol;
+        break;
+      case ExpectCommand::kLess:
+        ok = got < want;
+        break;
+      case ExpectCommand::kGreater:
+        ok = got > want;
+        break;
+      case ExpectCommand::kLessOrEqual:
+        ok = got <= want;
+        break;
+      case ExpectCommand::kGreaterOrEqual:
+        ok = got >= want;
+        break;
+    }
+    if (!ok) Fail("expected " + name + " " + c.op_text + " " + c.value + ", it is " + shown);
   }
 
   // The current frame, or the same view of the same snapshot drawn again at another size
   // (without the panels, which are laid out for the session's frame): small stills for
   // regression checks.
-  void Screenshot(const std::string& name, const std::string& size) {
+  void Screenshot(const ScreenshotCommand& c) {
+    const std::string& name = c.file;
     const droplab::Frame* shot = &frame_;
     droplab::Frame resized;
-    if (!size.empty()) {
-      int width = 0, height = 0;
-      ParseScreenshotSize(size, width, height);
+    if (c.width > 0) {
+      const int width = c.width, height = c.height;
       auto& renderer = small_renderers_[{width, height}];
       if (!renderer) {
         std::string error;

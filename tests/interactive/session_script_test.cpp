@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <sstream>
+#include <string>
+#include <variant>
+#include <vector>
 
 namespace droplab {
 namespace {
@@ -24,9 +27,42 @@ TEST(SessionScript, ReadsCommandsAndLeavesOutCommentsAndBlankLines) {
       "click \"Play\"  # trailing\nwait t=0.2e-3\nexpect \"Mode\" == phase\nquit\n");
   const std::vector<ScriptLine> lines = ParseScript(in, "s.session");
   ASSERT_EQ(lines.size(), 5u);
+  const auto& load = std::get<LoadCommand>(lines[0].command);
+  EXPECT_EQ(load.case_path, "cases/wetting.toml");
+  EXPECT_EQ(load.overrides, (std::vector<std::string>{"surface.contact_angle=45"}));
   EXPECT_EQ(lines[1].number, 4);
-  EXPECT_EQ(lines[1].words, (std::vector<std::string>{"click", "Play"}));
-  EXPECT_EQ(lines[3].words[3], "phase");
+  EXPECT_EQ(std::get<ClickCommand>(lines[1].command).label, "Play");
+  const auto& wait = std::get<WaitCommand>(lines[2].command);
+  EXPECT_EQ(wait.until, WaitCommand::kTime);
+  EXPECT_EQ(wait.time, 0.2e-3);
+  const auto& expect = std::get<ExpectCommand>(lines[3].command);
+  EXPECT_EQ(expect.name, "Mode");
+  EXPECT_EQ(expect.op, ExpectCommand::kEqual);
+  EXPECT_EQ(expect.against, ExpectCommand::kText);
+  EXPECT_EQ(expect.value, "phase");
+  EXPECT_TRUE(std::holds_alternative<QuitCommand>(lines[4].command));
+}
+
+// Numbers, sizes and comparisons arrive parsed, as the session runs them.
+TEST(SessionScript, ParsesNumbersSizesAndComparisonsOnce) {
+  std::istringstream in(
+      "load c\ndrag \"Contact angle\" 120.5\nwait frames=7\nscreenshot a.png 320x180\n"
+      "expect time >= mark\nexpect contact_length < 0.2e-3\nshow panels off\nrecord stop\n");
+  const std::vector<ScriptLine> lines = ParseScript(in, "s.session");
+  ASSERT_EQ(lines.size(), 8u);
+  EXPECT_EQ(std::get<DragCommand>(lines[1].command).value, 120.5);
+  EXPECT_EQ(std::get<WaitCommand>(lines[2].command).frames, 7);
+  const auto& shot = std::get<ScreenshotCommand>(lines[3].command);
+  EXPECT_EQ(shot.width, 320);
+  EXPECT_EQ(shot.height, 180);
+  const auto& mark = std::get<ExpectCommand>(lines[4].command);
+  EXPECT_EQ(mark.op, ExpectCommand::kGreaterOrEqual);
+  EXPECT_EQ(mark.against, ExpectCommand::kMark);
+  const auto& below = std::get<ExpectCommand>(lines[5].command);
+  EXPECT_EQ(below.op, ExpectCommand::kLess);
+  EXPECT_EQ(below.number, 0.2e-3);
+  EXPECT_FALSE(std::get<ShowPanelsCommand>(lines[6].command).on);
+  EXPECT_FALSE(std::get<RecordCommand>(lines[7].command).start);
 }
 
 TEST(SessionScript, RefusesABadLineWithItsNumber) {
