@@ -114,34 +114,65 @@ void Solver::SetParams(const Params& next) {
     if (flow_changed[e]) ApplyShearEvent(params_, params_.events[e], state_);
 }
 
+// The evaluation's stages, in the order they run; each reads what the ones before it wrote
+// this evaluation, except where it says it reads the one before (lagged).
+const std::array<Solver::StageStep, 7> Solver::kEvaluation = {{
+    {kStageNeighbours, &Solver::NeighboursStage},
+    {kStageWalls, &Solver::WallsStage},
+    {kStageColour, &Solver::ColourStage},
+    {kStageNormals, &Solver::NormalsStage},
+    {kStageAdhesion, &Solver::AdhesionStage},
+    {kStageCurvature, &Solver::CurvatureStage},
+    {kStageForces, &Solver::ForcesStage},
+}};
+
 void Solver::Evaluate(double dt) {
-  State& s = state_;
   StageTimer timer(profile_);
-  neighbours_.Update(s, kernel_, pairs_);
-  timer.Lap(kStageNeighbours);
+  for (const StageStep& stage : kEvaluation) {
+    (this->*stage.run)(dt);
+    timer.Lap(stage.stage);
+  }
+}
+
+// The pairs at the drifted positions, with their kernel values and gradients.
+void Solver::NeighboursStage(double) { neighbours_.Update(state_, kernel_, pairs_); }
+
+// rho by dt from the half-step velocities, the pressure, then the walls: their colour continues
+// the interface read off the previous evaluation's cbar (lagged: this evaluation's needs the
+// walls' colour), their pressure and velocity are extrapolated from the fluid.
+void Solver::WallsStage(double dt) {
+  State& s = state_;
   Continuity(pairs_, s);
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < s.n_fluid; ++i) s.rho[i] += dt * s.drho[i];
   EquationOfState(params_, s);
   AssignWallColour(params_, kernel_, neighbours_, s, wall_readings_);
   ExtrapolateWalls(params_, pairs_, s);
-  timer.Lap(kStageWalls);
-  SmoothColour(kernel_, pairs_, s);
-  timer.Lap(kStageColour);
-  ColourNormals(params_, pairs_, s);
-  timer.Lap(kStageNormals);
+}
+
+void Solver::ColourStage(double) { SmoothColour(kernel_, pairs_, state_); }
+
+void Solver::NormalsStage(double) { ColourNormals(params_, pairs_, state_); }
+
+// The contact lines and what the contact model does to the normals near them.
+void Solver::AdhesionStage(double) {
+  State& s = state_;
   FindContactParticles(pairs_, params_.turned_depth_dx * params_.dx, params_.dx, s,
                        contact_scratch_, turned_scratch_, contact_r2_scratch_);
-  const bool forced = params_.contact_model == ContactModel::kForce;
-  if (forced) {
+  if (params_.contact_model == ContactModel::kForce) {
     contact_lines_ = FindForcedContactLines(params_, turned_scratch_, s);
   } else {
     if (params_.AnyWindow()) contact_lines_ = ApplyHysteresis(params_, turned_scratch_, s, held_);
     ApplyContactAngle(pairs_, params_.curvature_from_walls, contact_scratch_, turned_scratch_, s);
   }
-  timer.Lap(kStageAdhesion);
-  Curvature(pairs_, params_.curvature_from_walls, s);
-  timer.Lap(kStageCurvature);
+}
+
+void Solver::CurvatureStage(double) { Curvature(pairs_, params_.curvature_from_walls, state_); }
+
+// The surface force, momentum (pressure, viscosity, body force, drag), a shear drive, and the
+// contact lines' own forces or holds.
+void Solver::ForcesStage(double dt) {
+  State& s = state_;
   if (params_.surface_force == SurfaceForceKind::kStress)
     SurfaceStressForce(params_, pairs_, s, stress_scratch_);
   else
@@ -151,11 +182,10 @@ void Solver::Evaluate(double dt) {
   for (size_t e = 0; e < params_.events.size(); ++e)
     if (params_.events[e].kind == ShearKind::kDrive && event_done_[e])
       ApplyShearDrive(params_, params_.events[e], s);
-  if (forced)
+  if (params_.contact_model == ContactModel::kForce)
     ApplyContactLineForce(params_, kernel_, dt, contact_lines_, s);
   else
     HoldAlongWalls(held_, s);
-  timer.Lap(kStageForces);
 }
 
 std::optional<std::string> Solver::Step(double stop) {

@@ -5,7 +5,9 @@
 //   half-step velocities) -> equation of state -> wall colour -> wall pressure and velocity
 //   -> smoothed colour -> normals -> contact angle -> curvature -> surface force -> momentum
 //   -> kick (v by dt/2) -> events -> checks.
-// Each stage is timed into Profile. A step that produces NaN, a fluid particle inside a wall or
+// The evaluation's stages run as Solver::kEvaluation lists them (solver.cpp), each timed into
+// Profile; the wall colour reads the smoothed colour of the evaluation before (why a fresh
+// solver evaluates twice). A step that produces NaN, a fluid particle inside a wall or
 // a density error over 10 % returns an error naming the time and step; the state is then the
 // state of that failed step and should not be stepped again.
 #include <array>
@@ -86,7 +88,20 @@ class Solver {
   void SetParams(const Params& next);
 
  private:
-  void Evaluate(double dt);  // advances density by dt, then all forces
+  void Evaluate(double dt);  // advances density by dt, then all forces: kEvaluation in order
+  // One stage of the evaluation (Stage) and the member that runs it, given the step's dt.
+  struct StageStep {
+    Stage stage;
+    void (Solver::*run)(double dt);
+  };
+  static const std::array<StageStep, 7> kEvaluation;
+  void NeighboursStage(double dt);
+  void WallsStage(double dt);
+  void ColourStage(double dt);
+  void NormalsStage(double dt);
+  void AdhesionStage(double dt);
+  void CurvatureStage(double dt);
+  void ForcesStage(double dt);
   void ApplyDueEvents(double tolerance);
   std::optional<std::string> Check() const;
 
