@@ -1,11 +1,13 @@
 #include "app/interactive/panels.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 #include "app/case/case_file.h"
 #include "app/case/shown_wall.h"
@@ -13,7 +15,17 @@
 namespace droplab {
 namespace {
 
-const char* kCases[] = {"tank", "wetting", "shear"};
+// The case files beside `case_path` (the cases/ folder for the shipped ones), by name.
+std::vector<std::string> CasesBeside(const std::string& case_path) {
+  namespace fs = std::filesystem;
+  const fs::path folder = fs::path(case_path).parent_path();
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(folder.empty() ? "." : folder, ec))
+    if (e.path().extension() == ".toml") names.push_back(e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
 
 std::string Lowercase(std::string s) {
   if (!s.empty()) s[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(s[0])));
@@ -171,11 +183,9 @@ void Panels::CasePanel() {
   BeginWindow("Case", false);
   const std::string current = std::filesystem::path(case_path_).stem().string();
   if (ImGui::BeginCombo("Case", current.c_str())) {
-    for (const char* c : kCases) {
-      if (ImGui::Selectable(c, current == c))
-        Load(
-            (std::filesystem::path(case_path_).parent_path() / (std::string(c) + ".toml")).string(),
-            {});
+    for (const std::string& c : CasesBeside(case_path_)) {
+      if (ImGui::Selectable(c.c_str(), current == c))
+        Load((std::filesystem::path(case_path_).parent_path() / (c + ".toml")).string(), {});
       Track(c, c);
     }
     ImGui::EndCombo();

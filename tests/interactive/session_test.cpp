@@ -263,7 +263,8 @@ TEST(Session, BadScriptsFailWithTheirLineAndLeaveAPlayableMovie) {
 }
 
 // Where the walls differ, the Wall box picks the wall whose three sliders are shown; a slider
-// moves that wall alone (app/README.md's tank, walls at 45 and 90 degrees, as a user wrote it).
+// moves that wall alone (app/README.md's tank, walls at 45 and 90 degrees, as a user wrote it);
+// the Case box lists every case beside it.
 TEST(Session, TheWallBoxPicksTheWallWhoseSlidersAreShown) {
   const fs::path out = test::TempOut("session_walls");
   const std::string tank = test::CasePath("tank");
@@ -279,6 +280,9 @@ drag "Top wall angle" 100
 expect walls.top.contact_angle == 100
 expect walls.left.contact_angle == 45
 select "Mode" "normal"
+select "Case" "incline"
+expect "Case" == incline
+expect gravity.x == 1.3e4
 )",
       out);
   EXPECT_EQ(r.code, 0) << r.err;
