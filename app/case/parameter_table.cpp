@@ -256,11 +256,18 @@ void SurfaceKeys(std::vector<Key>& k) {
       "unbalanced Young force, surface.line_friction and a static friction within the window "
       "(README, Contact lines)",
       [](Case& c, int) -> ContactModel& { return c.params.contact_model; }));
-  add(NumberKey("surface.line_friction", "Pa s", N::kOptional, AtLeast(0),
+  // Live, for a class to slow a spreading line down and speed it up again (README, Contact
+  // lines): the contact-line force reads it every step.
+  Key friction = WithWidget(
+      NumberKey("surface.line_friction", "Pa s", N::kOptional, AtLeast(0),
                 "contact-line friction zeta: a line moving at U along the wall feels -zeta U per "
                 "unit length, so where it dominates U = sigma (cos theta_s - cos theta_d) / zeta "
                 "(surface.contact_model = \"force\" only)",
-                [](Case& c, int) -> double& { return c.params.line_friction; }));
+                [](Case& c, int) -> double& { return c.params.line_friction; }),
+      {"Line friction", 0.0f, 1.0f, 1, "%.3f Pa s"},
+      [](Params& p, double v) { p.line_friction = v; });
+  friction.shown = [](const Params& p) { return p.contact_model == ContactModel::kForce; };
+  add(friction);
   add(PhaseKey("surface.main_phase",
                "the phase with colour 1; contact angles are measured through it",
                [](Case& c, int) -> int& { return c.params.main_phase; }));

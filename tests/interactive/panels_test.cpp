@@ -162,6 +162,22 @@ TEST(Panels, TheBodyForceSliderActsAlongTheDropsWall) {
   EXPECT_TRUE(y->shown(side.params));
 }
 
+// A key made live by its table entry alone: the line friction, a slider for force-model cases.
+TEST(Panels, LineFrictionIsALiveSliderOfTheForceModel) {
+  const Case forced = LoadCase(test::CasePath("wetting"), {"surface.contact_model=force"});
+  EngineThread engine(forced, /*start_paused=*/true);
+  const std::map<std::string, WidgetInfo> shown = DrawnWidgets(forced, engine);
+  ASSERT_EQ(shown.count("Line friction"), 1u);
+  EXPECT_EQ(shown.at("Line friction").value, "0");
+  engine.Send({"surface.line_friction", 0.3});
+  engine.WaitIdle();
+  EXPECT_EQ(engine.CurrentParams().line_friction, 0.3);
+
+  const Case angle = LoadCase(test::CasePath("wetting"));
+  EngineThread angle_engine(angle, /*start_paused=*/true);
+  EXPECT_EQ(DrawnWidgets(angle, angle_engine).count("Line friction"), 0u);
+}
+
 TEST(Panels, OnlyLiveKeysReachTheRunningEngine) {
   EngineThread engine(LoadCase(test::CasePath("wetting")), /*start_paused=*/true);
   EXPECT_NO_THROW(engine.Send({"surface.sigma", 0.03}));
