@@ -19,7 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     const droplab::Case c = droplab::LoadCaseText(text, "fuzz.toml", sets);
-    (void)droplab::EstimateCase(c.params);
+    (void)droplab::EstimateCase(c);
   } catch (const droplab::InputError&) {
   }
   return 0;
