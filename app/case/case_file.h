@@ -1,5 +1,5 @@
 #pragma once
-// Reading a case file (TOML, keys in parameter_table.cpp and cases/README.md) into Params.
+// Reading a case file (TOML, keys in case_keys.cpp and cases/README.md) into Params.
 // Every check happens here, before any step: a bad file throws InputError whose message names
 // the file, the line, the key and what was expected.
 #include <stdexcept>

@@ -2,8 +2,8 @@
 // Every key a case file may hold, declared once, with its type, unit, default, allowed range and
 // meaning, and where its value lives in a Case. The case loader reads and checks files through
 // this table, `droplab keys` prints it (cases/README.md), and the Parameters panel draws its
-// sliders from the keys that have a widget. Adding a parameter is one entry in
-// parameter_table.cpp.
+// sliders from the keys that have a widget. Adding a parameter is one entry in case_keys.cpp,
+// in its section.
 #include <functional>
 #include <limits>
 #include <optional>
