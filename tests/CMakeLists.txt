@@ -40,7 +40,7 @@ droplab_test(engine_case_tests engine/tank_test.cpp engine/wetting_test.cpp engi
   engine/contact_line_force_case_test.cpp
   LIBS droplab_case droplab_engine)
 droplab_test(case_tests case/case_file_test.cpp case/state_file_test.cpp case/run_test.cpp
-  case/run_driver_test.cpp case/sweep_plan_test.cpp
+  case/run_driver_test.cpp case/sweep_plan_test.cpp case/validation_runs_test.cpp
   LIBS droplab_case droplab_engine)
 
 droplab_test(interactive_tests interactive/session_script_test.cpp interactive/panels_test.cpp

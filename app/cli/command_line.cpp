@@ -12,7 +12,6 @@
 
 #include "app/case/parameter_table.h"
 #include "app/case/run_case.h"
-#include "app/case/validation_runs.h"
 #include "app/cli/check_command.h"
 #include "app/cli/compare_command.h"
 #include "app/cli/plot_command.h"
@@ -281,10 +280,9 @@ void DeclareValidate(CLI::App& app, Commands& c) {
   ValidateOptions& o = c.validate;
   CLI::App& s = *app.add_subcommand(
       "validate", "run the validation runs and print the accuracy and timing tables");
-  std::vector<std::string> names;
-  for (const ValidationRun& r : ValidationRuns()) names.push_back(r.name);
-  s.add_option("NAME", o.names, "validation runs (default: all): " + Names(names))
-      ->check(OneOf(names));
+  s.add_option("NAME", o.names,
+               "validation runs (default: all), declared in the case folder's validation/ "
+               "(cases/validation/README.md); --list lists them");
   s.add_option("--cases", o.cases, "folder of the case files")->capture_default_str();
   s.add_option("--out", o.out, "output folder, one subfolder a run")->capture_default_str();
   AddSet(s, o.overrides);

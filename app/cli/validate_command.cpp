@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "app/case/input_error.h"
 #include "app/case/validation_runs.h"
 
 namespace droplab {
@@ -35,9 +36,14 @@ int Validate(const ValidateOptions& o) {
   const std::string& out = o.out;
   const int threads = o.threads;
   std::vector<const ValidationRun*> chosen;
-  for (const std::string& name : o.names) chosen.push_back(&FindValidationRun(name));
-  if (chosen.empty())
-    for (const ValidationRun& r : ValidationRuns()) chosen.push_back(&r);
+  try {
+    for (const std::string& name : o.names) chosen.push_back(&FindValidationRun(cases, name));
+    if (chosen.empty())
+      for (const ValidationRun& r : ValidationRuns(cases)) chosen.push_back(&r);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "droplab validate: %s\n", e.what());
+    return 1;
+  }
   if (o.list) {
     PrintList(chosen);
     return 0;

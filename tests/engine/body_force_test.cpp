@@ -10,7 +10,7 @@ namespace droplab {
 namespace {
 
 TEST(BodyForce, PressedDropTakesTheYoungLaplaceShapeOnAnyThreadCount) {
-  const ValidationRun& run = FindValidationRun("wetting_60_bond_0.5");
+  const ValidationRun& run = test::FindRun("wetting_60_bond_0.5");
   RunSummary one, two;
   ASSERT_EQ(RunValidation(run, test::CasesDir(), test::TempOut(run.name + "_1"), 1, one), 0)
       << one.message;
@@ -18,8 +18,7 @@ TEST(BodyForce, PressedDropTakesTheYoungLaplaceShapeOnAnyThreadCount) {
       << two.message;
   for (const char* q : {"contact_length", "height"})
     EXPECT_EQ(Measured(one, q), Measured(two, q)) << q;
-  // Measured 2026-12-21: -0.71 % and +0.60 %, as the drop without the force (-0.8, +0.6 %).
-  test::ExpectWithinPinned(two, run.name, {{"contact_length", -0.0071}, {"height", +0.0060}});
+  test::ExpectWithinPinned(two, run);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // Contact lines moved by forces (surface.contact_model = "force", engine/contact_line_force.h)
-// in the validation runs that set them up (app/case/validation_runs.cpp): the paper's drop settles
+// in the validation runs that set them up (cases/validation/force.toml): the paper's drop settles
 // at its static angle on 1 and 2 threads alike, on the incline the window holds the drop at
 // 0.9 times the 2D Furmidge load and lets both of its lines slide at 1.1 times, and with line
 // friction the drop spreads at Blake's law.
@@ -14,10 +14,8 @@ namespace {
 
 constexpr double kDx = 5e-6;
 
-// Measured 2026-12-21 (README, Contact lines): the 60 degree drop +0.11 % in contact length,
-// -0.31 % in height, -0.41 degrees; the 120 degree one +0.51 %, -0.67 %, +0.10 and +0.08.
 TEST(ContactLineForceRuns, DropsSettleAtTheirStaticAngleOnAnyThreadCount) {
-  const ValidationRun& run = FindValidationRun("wetting_60_force");
+  const ValidationRun& run = test::FindRun("wetting_60_force");
   RunSummary one, two;
   ASSERT_EQ(RunValidation(run, test::CasesDir(), test::TempOut(run.name + "_1"), 1, one), 0)
       << one.message;
@@ -25,20 +23,13 @@ TEST(ContactLineForceRuns, DropsSettleAtTheirStaticAngleOnAnyThreadCount) {
       << two.message;
   for (const char* q : {"contact_length", "height", "angle_left", "angle_right"})
     EXPECT_EQ(Measured(one, q), Measured(two, q)) << q;
-  test::ExpectWithinPinned(two, run.name,
-                           {{"contact_length", +0.0011},
-                            {"height", -0.0031},
-                            {"angle_left", -0.41},
-                            {"angle_right", -0.41}});
-  test::ExpectValidationRunWithinPinned("wetting_120_force", {{"contact_length", +0.0051},
-                                                              {"height", -0.0067},
-                                                              {"angle_left", +0.10},
-                                                              {"angle_right", +0.08}});
+  test::ExpectWithinPinned(two, run);
+  test::ExpectValidationRunWithinPinned("wetting_120_force");
 }
 
 // How far each contact point moved over the last 0.5 ms (the run's last quarter).
 std::vector<double> LateMoves(const std::string& name) {
-  const ValidationRun& run = FindValidationRun(name);
+  const ValidationRun& run = test::FindRun(name);
   RunSummary s;
   Series series;
   EXPECT_EQ(RunValidation(run, test::CasesDir(), test::TempOut(run.name), 0, s, &series), 0)
@@ -66,15 +57,15 @@ TEST(ContactLineForceRuns, TheWindowHoldsBelowTheFurmidgeLoadAndNotAbove) {
 }
 
 // The undamped drop with zeta = 0.3 Pa s against Blake's law for its cap (engine/spreading_law.h):
-// measured 2026-12-21, the largest deviation 3.21 % (README, Contact lines), pinned within the
-// length budget of support/pinned.h.
+// the largest deviation (README, Contact lines) within the length budget of support/pinned.h of
+// the one pinned in cases/validation/force.toml.
 TEST(ContactLineForceRuns, LineFrictionSpreadsTheDropAtBlakesLaw) {
-  const ValidationRun& run = FindValidationRun("wetting_60_friction_force");
+  const ValidationRun& run = test::FindRun("wetting_60_friction_force");
   RunSummary s;
   ASSERT_EQ(RunValidation(run, test::CasesDir(), test::TempOut(run.name), 0, s), 0) << s.message;
   const double deviation = Measured(s, "law_deviation");
   ::testing::Test::RecordProperty("law_deviation", std::to_string(deviation));
-  EXPECT_NEAR(deviation, 0.0321, test::kLengthBudget);
+  EXPECT_NEAR(deviation, test::PinOf(run, "law_deviation"), test::kLengthBudget);
 }
 
 }  // namespace

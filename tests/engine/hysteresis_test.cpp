@@ -1,7 +1,8 @@
 // Contact-angle hysteresis (README, "Contact-angle hysteresis"), as the validation runs set it up
-// (app/case/validation_runs.cpp): the paper's wetting drop stops at the cap of the advancing
-// angle, recedes to the cap of the receding angle, stays pinned inside a window that holds its
-// angle and moves under a single static angle; and a drop measures the same on any wall.
+// (cases/validation/hysteresis.toml, incline.toml and any_wall.toml): the paper's wetting drop
+// stops at the cap of the advancing angle, recedes to the cap of the receding angle, stays pinned
+// inside a window that holds its angle and moves under a single static angle; and a drop measures
+// the same on any wall.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,21 +18,19 @@ namespace {
 constexpr double kDx = 5e-6;
 
 RunSummary Validate(const std::string& name) {
-  const ValidationRun& run = FindValidationRun(name);
+  const ValidationRun& run = test::FindRun(name);
   RunSummary s;
   EXPECT_EQ(RunValidation(run, test::CasesDir(), test::TempOut(run.name), 0, s), 0) << s.message;
   return s;
 }
 
-// Measured on 2026-12-17: contact length and height against the caps of 70 and 100 degrees.
+// Contact length and height against the caps of 70 and 100 degrees.
 TEST(Hysteresis, AdvancingDropStopsAtTheCapOfTheAdvancingAngle) {
-  test::ExpectValidationRunWithinPinned("hysteresis_advancing",
-                                        {{"contact_length", -0.0032}, {"height", -0.0006}});
+  test::ExpectValidationRunWithinPinned("hysteresis_advancing");
 }
 
 TEST(Hysteresis, RecedingDropStopsAtTheCapOfTheRecedingAngle) {
-  test::ExpectValidationRunWithinPinned("hysteresis_receding",
-                                        {{"contact_length", -0.0200}, {"height", -0.0011}});
+  test::ExpectValidationRunWithinPinned("hysteresis_receding");
 }
 
 // The bounds, not pins: pinned, neither contact point moves a spacing in 0.5 ms; under a
@@ -55,7 +54,7 @@ TEST(Hysteresis, ASingleStaticAngleMovesThem) {
 // half a spacing. (At 1.25 times it should keep moving and does not: README, Contact-angle
 // hysteresis, says by how much the threshold is missed.)
 TEST(Hysteresis, BelowTheFurmidgeThresholdTheDropStops) {
-  const ValidationRun& run = FindValidationRun("incline_0.8");
+  const ValidationRun& run = test::FindRun("incline_0.8");
   RunSummary s;
   Series series;
   ASSERT_EQ(RunValidation(run, test::CasesDir(), test::TempOut(run.name), 0, s, &series), 0);
@@ -69,10 +68,10 @@ TEST(Hysteresis, BelowTheFurmidgeThresholdTheDropStops) {
   }
 }
 
-// The floor's 60 degree drop (wetting_test.cpp pins its contact length at -0.77 % of the cap):
+// The floor's 60 degree drop (its contact length's error pinned in cases/validation/wetting.toml):
 // on the ceiling and on the left wall within 1 % of that.
 TEST(Hysteresis, ADropOnTheCeilingOrALeftWallMeasuresAsOnTheFloor) {
-  constexpr double kFloorError = -0.0077;
+  const double kFloorError = test::PinOf(test::FindRun("wetting_60"), "contact_length");
   for (const char* name : {"wetting_60_ceiling", "wetting_60_left_wall"}) {
     const RunSummary s = Validate(name);
     const double error = Measured(s, "contact_length") / s.reference.Get("contact_length") - 1;
