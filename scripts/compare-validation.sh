@@ -13,7 +13,7 @@
 #       angles; 3 % of the band's mean for rows with no reference or a reference of 0, such as
 #       speeds and drifts), and the mean over the rows of |relative error| must not be larger
 #       than the band's; exits 1 when either fails
-# RUN...: validation runs (droplab validate --help); by default every run at the paper's
+# RUN...: validation runs (droplab validate --list); by default every run at the paper's
 # resolution, with --all the _fine, _half_dx and _quarter_dx runs too. Rows whose step is not
 # acoustic (the capillary-limited free drops) come out the same three times: their band is that
 # value. A restarted run starts from its source at the default CFL (validate's --set does not
@@ -37,8 +37,8 @@ bin=${DROPLAB:-build/app/droplab}
 runs=("$@")
 named=$#
 if [[ ${#runs[@]} -eq 0 ]]; then
-  mapfile -t runs < <("$bin" validate --help | sed -n 's/.*(default: all): //p' | tr ',' '\n' |
-    sed 's/^ *//; s/ *$//' | grep -v '^$')
+  # The runs' names, the first column of the list (its two header rows left out).
+  mapfile -t runs < <("$bin" validate --list | awk -F' [|] ' 'NR > 2 { sub(/^[|] /, "", $1); print $1 }')
   if (( ! all )); then
     mapfile -t runs < <(printf '%s\n' "${runs[@]}" | grep -Ev '_(fine|half_dx|quarter_dx)(_|$)')
   fi

@@ -32,7 +32,7 @@ only=""
 rows=""
 if [[ ${1:-} == --rows ]]; then
   shift
-  [[ -n ${1:-} ]] || { echo "update-tables.sh: --rows needs validation run names (droplab validate --help)" >&2; exit 1; }
+  [[ -n ${1:-} ]] || { echo "update-tables.sh: --rows needs validation run names (droplab validate --list)" >&2; exit 1; }
   rows="$*"
   only=" accuracy convergence "
 elif [[ ${1:-} == --only ]]; then
