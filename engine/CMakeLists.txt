@@ -1,7 +1,7 @@
 # The solver. Depends on Eigen and OpenMP and nothing else: no rendering, UI, files or video.
 set(solver_stages neighbours.cpp surface_tension.cpp wall_adhesion.cpp wall_boundary.cpp
   contact_lines.cpp contact_hysteresis.cpp contact_line_force.cpp circle_fit.cpp
-  momentum.cpp time_step.cpp solver.cpp diagnostics.cpp colour_fit.cpp setup.cpp
+  momentum.cpp transport_velocity.cpp time_step.cpp solver.cpp diagnostics.cpp colour_fit.cpp setup.cpp
   kernel_factors.cpp simd.cpp)
 add_library(droplab_engine STATIC params.cpp state.cpp reference.cpp snapshot.cpp output_times.cpp oscillation.cpp bessel.cpp drop_mode.cpp sessile_drop.cpp spreading_law.cpp
   ${solver_stages})

@@ -16,13 +16,13 @@ inline double Pow7(double x) {
 }
 }  // namespace
 
-void Continuity(const PairList& pairs, State& s) {
+void Continuity(const PairList& pairs, const std::vector<Vec2>& vel, State& s) {
   ForEachParticle(pairs, 0, s.n_fluid, [&](int i) {
-    const Vec2 v_i = s.vel[i];
+    const Vec2 v_i = vel[i];
     double drho = 0;
     for (int k = pairs.begin(i); k < pairs.end(i); ++k) {
       const int j = pairs.j[k];
-      const Vec2 v_ij = s.is_wall(j) ? v_i : Vec2(v_i - s.vel[j]);
+      const Vec2 v_ij = s.is_wall(j) ? v_i : Vec2(v_i - vel[j]);
       const Vec2 g = pairs.f[k] * pairs.xij(s, i, k);
       drho += v_ij.dot(g);
     }

@@ -46,8 +46,10 @@
 
 namespace droplab {
 
-// d rho / dt from the current positions and velocities; walls enter with zero velocity.
-void Continuity(const PairList& pairs, State& state);
+// d rho / dt from the current positions and the velocities the particles move with, `vel`
+// (the state's own, or the transport velocity of transport_velocity.h); walls enter with zero
+// velocity.
+void Continuity(const PairList& pairs, const std::vector<Vec2>& vel, State& state);
 void EquationOfState(const Params& params, State& state);
 // beta above, for the kernel and the lattice spacing dx.
 double ArtificialStressGradientShare(const CubicSpline2D& kernel, double dx);

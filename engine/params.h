@@ -126,6 +126,10 @@ struct Params {
   // continuum, but it keeps the pressures positive, so that where the case's own pressures are
   // smaller than the acoustic noise the particles are pushed apart, not together (momentum.h).
   double background_pressure = 0;
+  // p_t, Pa: the particles drift with a transport velocity that evens out their lattice as a
+  // background pressure p_t would, without the pressure in the momentum equation
+  // (transport_velocity.h); 0: they move with the fluid's velocity, as in the paper.
+  double transport_pressure = 0;
   // eps of the artificial stress R_i = eps |P_i| / rho_i^2 (momentum.h); 0.2 is the paper's.
   double artificial_stress = 0.2;
   // Whether the artificial stress's weight f^4 loses the share that answers a smooth pressure

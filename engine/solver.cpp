@@ -11,6 +11,7 @@
 #include "momentum.h"
 #include "setup.h"
 #include "surface_tension.h"
+#include "transport_velocity.h"
 #include "wall_adhesion.h"
 #include "wall_boundary.h"
 #include "wall_frame.h"
@@ -137,12 +138,13 @@ void Solver::Evaluate(double dt) {
 // The pairs at the drifted positions, with their kernel values and gradients.
 void Solver::NeighboursStage(double) { neighbours_.Update(state_, kernel_, pairs_); }
 
-// rho by dt from the half-step velocities, the pressure, then the walls: their colour continues
+// rho by dt from the half-step velocities (the drift's, under a transport velocity), the
+// pressure, then the walls: their colour continues
 // the interface read off the previous evaluation's cbar (lagged: this evaluation's needs the
 // walls' colour), their pressure and velocity are extrapolated from the fluid.
 void Solver::WallsStage(double dt) {
   State& s = state_;
-  Continuity(pairs_, s);
+  Continuity(pairs_, drift_.empty() ? s.vel : drift_, s);
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < s.n_fluid; ++i) s.rho[i] += dt * s.drho[i];
   EquationOfState(params_, s);
@@ -201,10 +203,22 @@ std::optional<std::string> Solver::Step(double stop) {
   StageTimer timer(profile_);
   const int nf = s.n_fluid;
   const Vec2 period = params_.domain_max - params_.domain_min;
+  // The pairs and volumes of the last evaluation are those of these positions (on a restart,
+  // rebuilt from them), so the push is the same whether or not the run was stopped here.
+  const bool transport = params_.transport_pressure > 0;
+  if (transport) {
+    TransportAcceleration(pairs_, params_.transport_pressure, s, transport_accel_);
+    drift_.resize(s.n_fluid);
+  }
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < nf; ++i) {
     s.vel[i] += 0.5 * dt * s.accel[i];
-    s.pos[i] += dt * s.vel[i];
+    if (transport) {
+      drift_[i] = s.vel[i] + 0.5 * dt * transport_accel_[i];
+      s.pos[i] += dt * drift_[i];
+    } else {
+      s.pos[i] += dt * s.vel[i];
+    }
     for (int a = 0; a < 2; ++a) {
       if (!params_.periodic[a]) continue;
       const double lo = params_.domain_min[a];

@@ -118,6 +118,9 @@ class Solver {
   std::vector<MomentumSide> momentum_scratch_;
   std::vector<double> contact_r2_scratch_;
   std::vector<Mat2> stress_scratch_;
+  // The transport velocity's push and the velocity the particles drifted with this step
+  // (transport_velocity.h); empty while Params::transport_pressure is 0.
+  std::vector<Vec2> transport_accel_, drift_;
   std::vector<bool> event_done_;
   Profile profile_;
   StepLimits limits_{};

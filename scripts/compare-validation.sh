@@ -7,7 +7,7 @@
 #       assets/validation-band.tsv; remade only when the physics changes on purpose. With RUN...
 #       named and the file there, only those runs' rows are replaced (the others kept, a comment
 #       line saying which were remade when), for a change that moves some rows on purpose
-#   scripts/compare-validation.sh check [--all] [RUN...]
+#   scripts/compare-validation.sh check [--reuse] [--all] [--variant SUFFIX] [RUN...]
 #       runs them on this tree and checks each row against the band: its mean over the three
 #       must lie inside the band widened by 0.3 points of relative error (0.3 degrees for
 #       angles; 3 % of the band's mean for rows with no reference or a reference of 0, such as
@@ -18,7 +18,10 @@
 # acoustic (the capillary-limited free drops) come out the same three times: their band is that
 # value. A restarted run starts from its source at the default CFL (validate's --set does not
 # reach the start). The three tables are kept under out/compare/MODE/; --reuse (before --all)
-# scores the ones there again instead of running.
+# scores the ones there again instead of running. check --variant SUFFIX runs RUN + SUFFIX for
+# each run (the validation runs' variant of that suffix: a keyed option, cases/validation/) and
+# scores it against the band of RUN, to judge the option against the base it would replace; its
+# tables are kept under out/compare/check_SUFFIX/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 usage() { sed -n 2,23p "$0" >&2; exit 2; }
@@ -29,6 +32,12 @@ reuse=0
 if [[ ${1:-} == --reuse ]]; then reuse=1; shift; fi
 all=0
 if [[ ${1:-} == --all ]]; then all=1; shift; fi
+variant=
+if [[ ${1:-} == --variant ]]; then
+  [[ $mode == check && -n ${2:-} ]] || { echo "compare-validation.sh: --variant SUFFIX is for check" >&2; exit 2; }
+  variant=$2
+  shift 2
+fi
 band=assets/validation-band.tsv
 bin=${DROPLAB:-build/app/droplab}
 [[ -x $bin ]] || { echo "compare-validation.sh: no $bin: build first (README, The two commands)" >&2; exit 1; }
@@ -43,7 +52,16 @@ if [[ ${#runs[@]} -eq 0 ]]; then
     mapfile -t runs < <(printf '%s\n' "${runs[@]}" | grep -Ev '_(fine|half_dx|quarter_dx)(_|$)')
   fi
 fi
-out=out/compare/$mode
+if [[ -n $variant ]]; then
+  # The runs that have that variant, by its name.
+  mapfile -t runs < <("$bin" validate --list | awk -F' [|] ' 'NR > 2 { sub(/^[|] /, "", $1); print $1 }' |
+    awk -v suffix="$variant" -v names="${runs[*]}" '
+      BEGIN { n = split(names, w, " "); for (k = 1; k <= n; ++k) base[w[k]] = k }
+      { has[$1] = 1 }
+      END { for (k = 1; k <= n; ++k) if ((w[k] suffix) in has) print w[k] suffix }')
+  [[ ${#runs[@]} -gt 0 ]] || { echo "compare-validation.sh: no run has the variant $variant" >&2; exit 1; }
+fi
+out=out/compare/$mode${variant:+_${variant#_}}
 mkdir -p "$out"
 cfls="0.36 0.40 0.44"
 for cfl in $cfls; do
@@ -130,7 +148,10 @@ if [[ $mode == base ]]; then
   exit 0
 fi
 
-join3 > "$out/joined.tsv"
+# A variant's rows are scored against its base's band.
+join3 | awk -F'\t' -v OFS='\t' -v suffix="$variant" '
+  suffix != "" && substr($1, length($1) - length(suffix) + 1) == suffix { $1 = substr($1, 1, length($1) - length(suffix)) }
+  { print }' > "$out/joined.tsv"
 awk -F'\t' '
   function abs(x) { return x < 0 ? -x : x }
   FNR == NR { if ($1 ~ /^#/ || $1 == "run") next

@@ -27,6 +27,7 @@ endfunction()
 
 droplab_test(engine_unit_tests engine/kernel_test.cpp engine/cspm_test.cpp engine/snapshot_test.cpp
   engine/adhesion_test.cpp engine/neighbours_test.cpp engine/diagnostics_test.cpp
+  engine/transport_velocity_test.cpp
   engine/wall_colour_test.cpp engine/output_times_test.cpp engine/reference_test.cpp
   engine/time_step_test.cpp engine/artificial_stress_test.cpp
   engine/oscillation_test.cpp engine/surface_force_test.cpp engine/drop_mode_test.cpp

@@ -446,6 +446,12 @@ void EosKeys(std::vector<Key>& k) {
                 "case's own are smaller than the acoustic noise (the tank), so that the particles "
                 "stay ordered; it also resists contact-line motion, so keep it small",
                 [](Case& c, int) -> double& { return c.params.background_pressure; }));
+  add(NumberKey("eos.transport_pressure", "Pa", N::kOptional, AtLeast(0),
+                "p_t of a transport velocity (Adami, Hu & Adams 2013): the particles drift as a "
+                "background pressure p_t would push them, which evens out their lattice, "
+                "while the momentum equation keeps no background pressure; 0 (the default, the "
+                "paper's) moves them with the fluid (README, Contact lines)",
+                [](Case& c, int) -> double& { return c.params.transport_pressure; }));
   add(NumberKey("eos.artificial_stress", "", N::kOptional, Closed(0, 1),
                 "eps of the artificial stress eps |P - P_b| / rho^2 against particle clumping "
                 "(Monaghan 2000), for either sign of pressure as in the paper (P_b: "

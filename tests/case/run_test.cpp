@@ -120,6 +120,31 @@ TEST(Run, RestartWithContactLinesContinuesBitForBit) {
   }
 }
 
+// The transport velocity's push (engine/transport_velocity.h) is summed from the pairs at the
+// step's start, which a restart rebuilds from state.csv: the same bytes whole and restarted, on 1
+// and 2 threads.
+TEST(Run, TransportVelocityRestartsBitForBitOnAnyThreadCount) {
+  const fs::path whole = Fresh("tv_whole"), one = Fresh("tv_one"), first = Fresh("tv_first"),
+                 second = Fresh("tv_second");
+  auto sets = [](const char* end) {
+    return std::vector<std::string>{"surface.contact_model=force", "eos.transport_pressure=5000",
+                                    std::string("time.end=") + end, "time.output_interval=10e-6"};
+  };
+  ASSERT_EQ(RunWetting(whole.string(), 2, sets("20e-6")), 0);
+  ASSERT_EQ(RunWetting(one.string(), 1, sets("20e-6")), 0);
+  ASSERT_EQ(RunWetting(first.string(), 2, sets("10e-6")), 0);
+  ASSERT_EQ(RunWetting(second.string(), 2, sets("20e-6"), (first / "state.csv").string()), 0);
+  EXPECT_EQ(Slurp(whole / "state.csv"), Slurp(one / "state.csv"));
+  EXPECT_EQ(Slurp(whole / "state.csv"), Slurp(second / "state.csv"));
+  // And the push moves the particles: not the run without it.
+  const fs::path plain = Fresh("tv_plain");
+  ASSERT_EQ(
+      RunWetting(plain.string(), 2,
+                 {"surface.contact_model=force", "time.end=20e-6", "time.output_interval=10e-6"}),
+      0);
+  EXPECT_NE(Slurp(whole / "state.csv"), Slurp(plain / "state.csv"));
+}
+
 TEST(Run, BlowUpStopsWithTimeAndStepAndLeavesValidFiles) {
   // c0 = 2 m/s is far too soft for the wetting start: the density error passes 10 %.
   const fs::path out = Fresh("blowup");
