@@ -18,13 +18,10 @@
 #include "app/case/case_file.h"
 #include "app/case/run_driver.h"
 #include "app/gui/gui_window.h"
-#include "app/interactive/caption.h"
 #include "app/interactive/engine_thread.h"
+#include "app/interactive/interactive_core.h"
 #include "app/interactive/panels.h"
 #include "app/interactive/session.h"
-#include "engine/reference.h"
-#include "render/font.h"
-#include "render/frame_renderer.h"
 
 namespace droplab {
 namespace {
@@ -83,42 +80,27 @@ WorldRect Visible(const Snapshot& s, const View& v) {
 
 class Gui {
  public:
-  Gui(GuiWindow& window, const Case& c, const std::vector<std::string>& overrides,
-      RenderStyle style, int threads)
-      // A snapshot each 1/30 s: the window shows no more. Its diagnostics (the panels'
-      // numbers and plots, the contact-line zoom's place) each 1/10 s: measuring costs the
-      // engine some 5 ms.
+  // A snapshot each 1/30 s: the window shows no more. Its diagnostics (the panels' numbers and
+  // plots, the contact-line zoom's place) each 1/10 s: measuring costs the engine some 5 ms.
+  Gui(GuiWindow& window, Case c, std::vector<std::string> overrides, RenderStyle style, int threads)
       : window_(window),
-        engine_(c, /*start_paused=*/true, /*publish_while_running=*/true, kPublishEvery,
-                std::chrono::milliseconds(100), threads) {
-    view_.width = window.width();
-    view_.height = window.height();
-    view_.overlays[kOverlayInterface] = view_.overlays[kOverlayCaption] = true;
-    view_.case_name = c.name;
-    view_.style = style;
-    panels_ = std::make_unique<Panels>(engine_, view_);
-    panels_->ResetTo(c.path, overrides, c);
-    panels_->Log("loaded " + c.path);
+        case_(std::move(c)),
+        overrides_(std::move(overrides)),
+        threads_(threads),
+        core_(window.width(), window.height()) {
+    core_.view().style = style;
   }
 
   int Run() {
     std::string error;
-    renderer_ = FrameRenderer::Create(view_.width, view_.height, &error);
-    if (!renderer_) {
+    if (!core_.Start(window_.content_scale(), MapKeys, &error)) {
       std::fprintf(stderr, "droplab gui: renderer: %s\n", error.c_str());
       return kExitError;
     }
-    ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;
-    MapKeys(io);
-    ImGui::StyleColorsDark();
-    const float scale = window_.content_scale();
-    ImGui::GetStyle().ScaleAllSizes(scale);
-    io.Fonts->AddFontFromFileTTF(Font::kDefaultPath, 15.0f * scale);
-    unsigned char* pixels = nullptr;
-    int w = 0, h = 0;
-    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
+    core_.Load(case_, case_.path, overrides_,
+               EngineSettings{/*publish_while_running=*/true, kPublishEvery,
+                              std::chrono::milliseconds(100), threads_});
+    if (play_) core_.panels().SetPlaying(true);
     InterruptGuard guard;
     const double start = glfwGetTime();
     double last = start;
@@ -130,86 +112,70 @@ class Gui {
       }
       window_.PollEvents();
       const double now = glfwGetTime();
-      io.DeltaTime = static_cast<float>(std::max(now - last, 1e-4));
+      const float delta = static_cast<float>(std::max(now - last, 1e-4));
       last = now;
-      Frame(window_.TakeInput());
+      Frame(window_.TakeInput(), delta);
       ++frames_;
       // At most 60 frames a second: the display shows no more (where swapping waits for it,
       // as on a real screen, this does nothing), and the engine needs the cores. While the
       // engine runs, no more than the snapshots it publishes: a frame between two shows the
       // same drop again, at the cost of the engine's steps.
-      const double period = engine_running_ ? kPublishEvery.count() * 1e-3 : 1.0 / 60;
+      const bool running = !core_.status().paused;
+      const double period = running ? kPublishEvery.count() * 1e-3 : 1.0 / 60;
       const double left = period - (glfwGetTime() - now);
       if (left > 0) std::this_thread::sleep_for(std::chrono::duration<double>(left));
     }
     // What the window cost: frames drawn and engine steps, each a second of wall time.
     const double seconds = std::max(glfwGetTime() - start, 1e-9);
-    const long long steps = engine_.Status().step;
+    const long long steps = core_.engine().Status().step;
     std::fprintf(stderr,
                  "droplab gui: %lld frames and %lld steps in %.1f s: %.1f frames/s, %.0f steps/s\n",
                  frames_, steps, seconds, frames_ / seconds, steps / seconds);
-    ImGui::DestroyContext();
     return code;
   }
 
-  void Play() { panels_->SetPlaying(true); }
+  void Play() { play_ = true; }
 
  private:
-  void Frame(const WindowInput& in) {
-    ImGuiIO& io = ImGui::GetIO();
-    if (window_.width() != view_.width || window_.height() != view_.height) Resize();
-    io.DisplaySize = ImVec2(static_cast<float>(view_.width), static_cast<float>(view_.height));
-    io.MousePos = ImVec2(static_cast<float>(in.mouse_x), static_cast<float>(in.mouse_y));
-    io.MouseDown[0] = in.left_down;
-    io.MouseDown[1] = in.right_down;
-    io.MouseWheel = static_cast<float>(in.wheel);
-    io.KeyCtrl = in.ctrl;
-    io.KeyShift = in.shift;
-    // A press is held for one frame: enough for ImGui to see it, repeats arrive as presses.
-    std::fill(std::begin(io.KeysDown), std::end(io.KeysDown), false);
-    for (int k : in.keys)
-      if (k >= 0 && k < static_cast<int>(std::size(io.KeysDown))) io.KeysDown[k] = true;
-    for (unsigned c : in.chars) io.AddInputCharacter(c);
-
-    ImGui::NewFrame();
-    snapshot_ = engine_.LatestSnapshot();
-    const EngineStatus status = engine_.Status();
-    engine_running_ = !status.paused;
-    const Case c = engine_.CurrentCase();
-    const Params& p = c.params;
-    panels_->Draw(status, ReferenceAnswers(p, snapshot_.ParticlesOfPhase(snapshot_.main_phase)));
-    HelpPanel();
-    const bool mouse_free = !io.WantCaptureMouse;
-    if (mouse_free) Hover(in);
-    ImGui::Render();
-    if (!io.WantCaptureKeyboard) Keys(in);
-    if (mouse_free) Camera(in);
-    DriveEngine(status, c.run.t_end);
-    if (const auto request = panels_->TakeRecordRequest())
-      panels_->SetRecording(false, 0,
-                            "recording is for sessions and droplab record, whose frames keep "
-                            "simulated time; the window draws at the display's rate");
-
-    SetCaption(view_, p);
-    const droplab::Frame f = renderer_->Render(
-        snapshot_, view_, panels_->show_panels() ? ImGui::GetDrawData() : nullptr);
-    window_.Present(f);
+  void Frame(const WindowInput& in, float delta) {
+    if (window_.width() != core_.view().width || window_.height() != core_.view().height)
+      core_.Resize(window_.width(), window_.height());  // else keep drawing at the old size
+    FrameInput f;
+    f.mouse_x = static_cast<float>(in.mouse_x);
+    f.mouse_y = static_cast<float>(in.mouse_y);
+    f.left_down = in.left_down;
+    f.right_down = in.right_down;
+    f.wheel = static_cast<float>(in.wheel);
+    f.ctrl = in.ctrl;
+    f.shift = in.shift;
+    f.keys = in.keys;
+    f.codepoints = in.chars;
+    f.delta_time = delta;
+    Panels& panels = core_.panels();
+    const ImGuiIO& io = ImGui::GetIO();
+    const droplab::Frame& frame = core_.DrawFrame(
+        f,
+        [&] {
+          HelpPanel();
+          if (!io.WantCaptureMouse) Hover(in);
+        },
+        [&] {
+          if (!io.WantCaptureKeyboard) Keys(in);
+          if (!io.WantCaptureMouse) Camera(in);
+          DriveEngine(core_.status(), core_.engine().CurrentCase().run.t_end);
+          if (const auto request = panels.TakeRecordRequest())
+            panels.SetRecording(false, 0,
+                                "recording is for sessions and droplab record, whose frames keep "
+                                "simulated time; the window draws at the display's rate");
+        });
+    window_.Present(frame);
     if (!shown_) {  // a line a script (or a test) can wait for
-      std::fprintf(stderr, "droplab gui: showing %s in a %dx%d window\n", view_.case_name.c_str(),
-                   view_.width, view_.height);
+      std::fprintf(stderr, "droplab gui: showing %s in a %dx%d window\n",
+                   core_.view().case_name.c_str(), core_.view().width, core_.view().height);
       shown_ = true;
     }
     last_mouse_ = {in.mouse_x, in.mouse_y};
     last_left_ = in.left_down;
-  }
-
-  void Resize() {
-    std::string error;
-    auto r = FrameRenderer::Create(window_.width(), window_.height(), &error);
-    if (!r) return;  // keep drawing at the old size
-    renderer_ = std::move(r);
-    view_.width = window_.width();
-    view_.height = window_.height();
   }
 
   void HelpPanel() {
@@ -228,9 +194,9 @@ class Gui {
 
   // The particle under the cursor: its phase and fields, in a tooltip.
   void Hover(const WindowInput& in) {
-    const Snapshot& s = snapshot_;
+    const Snapshot& s = core_.snapshot();
     if (s.size() == 0 || in.mouse_x < 0 || in.left_down) return;
-    const droplab::Camera cam = FitCamera(s, view_);
+    const droplab::Camera cam = FitCamera(s, core_.view());
     const Vec2 at = cam.ToWorld({in.mouse_x, in.mouse_y});
     int best = -1;
     double best_d2 = 0.25 * s.dx * s.dx * 1.44;  // within 0.6 dx: the particle's own disc
@@ -256,29 +222,30 @@ class Gui {
 
   void Keys(const WindowInput& in) {
     for (int k : in.keys) {
-      if (k == GLFW_KEY_SPACE) panels_->SetPlaying(!panels_->playing());
+      if (k == GLFW_KEY_SPACE) core_.panels().SetPlaying(!core_.panels().playing());
       if (k == GLFW_KEY_S) {
-        panels_->SetPlaying(false);
-        engine_.Send({EngineCommand::kStep});
-        panels_->Log("step");
+        core_.panels().SetPlaying(false);
+        core_.engine().Send({EngineCommand::kStep});
+        core_.panels().Log("step");
       }
-      if (k == GLFW_KEY_R) panels_->Reset();
-      if (k == GLFW_KEY_F) panels_->SetCustomZoom(std::nullopt);
-      if (k >= GLFW_KEY_1 && k <= GLFW_KEY_7) view_.mode = static_cast<ColourMode>(k - GLFW_KEY_1);
-      if (k == GLFW_KEY_P) panels_->SetShowPanels(!panels_->show_panels());
+      if (k == GLFW_KEY_R) core_.panels().Reset();
+      if (k == GLFW_KEY_F) core_.panels().SetCustomZoom(std::nullopt);
+      if (k >= GLFW_KEY_1 && k <= GLFW_KEY_7)
+        core_.view().mode = static_cast<ColourMode>(k - GLFW_KEY_1);
+      if (k == GLFW_KEY_P) core_.panels().SetShowPanels(!core_.panels().show_panels());
       if (k == GLFW_KEY_ESCAPE) window_.RequestClose();
     }
   }
 
   // Wheel: zoom about the cursor by 1.25 a step; left drag: pan; double-click: fit.
   void Camera(const WindowInput& in) {
-    if (snapshot_.size() == 0) return;
+    if (core_.snapshot().size() == 0) return;
     if (in.double_click) {
-      panels_->SetCustomZoom(std::nullopt);
+      core_.panels().SetCustomZoom(std::nullopt);
       return;
     }
-    WorldRect r = Visible(snapshot_, view_);
-    const droplab::Camera cam = FitCamera(snapshot_, view_);
+    WorldRect r = Visible(core_.snapshot(), core_.view());
+    const droplab::Camera cam = FitCamera(core_.snapshot(), core_.view());
     bool moved = false;
     if (in.wheel != 0 && in.mouse_x >= 0) {
       const double f = std::pow(1.25, in.wheel);
@@ -295,31 +262,30 @@ class Gui {
         moved = true;
       }
     }
-    if (moved) panels_->SetCustomZoom(r);
+    if (moved) core_.panels().SetCustomZoom(r);
   }
 
   // The engine runs free while playing, to the Run panel's "Until" or time.end, and is paused
   // otherwise; a command goes only when what is wanted changes.
   void DriveEngine(const EngineStatus& status, double t_end) {
     std::optional<double> want;
-    if (panels_->playing() && status.error.empty())
-      want = panels_->stop_at() ? *panels_->stop_at() : t_end;
+    if (core_.panels().playing() && status.error.empty())
+      want = core_.panels().stop_at() ? *core_.panels().stop_at() : t_end;
     if (want == sent_) return;
     if (want)
-      engine_.Send({EngineCommand::kRunUntil, *want});
+      core_.engine().Send({EngineCommand::kRunUntil, *want});
     else
-      engine_.Send({EngineCommand::kPause});
+      core_.engine().Send({EngineCommand::kPause});
     sent_ = want;
   }
 
   static constexpr std::chrono::milliseconds kPublishEvery{33};
   GuiWindow& window_;
-  EngineThread engine_;
-  bool engine_running_ = false;
-  View view_;
-  std::unique_ptr<Panels> panels_;
-  std::unique_ptr<FrameRenderer> renderer_;
-  Snapshot snapshot_;
+  Case case_;
+  std::vector<std::string> overrides_;
+  int threads_;
+  bool play_ = false;
+  InteractiveCore core_;
   std::optional<double> sent_;
   std::array<double, 2> last_mouse_{-1, -1};
   bool last_left_ = false;

@@ -18,12 +18,10 @@
 
 #include "app/case/case_file.h"
 #include "app/case/run_driver.h"
-#include "app/interactive/caption.h"
 #include "app/interactive/engine_thread.h"
+#include "app/interactive/interactive_core.h"
 #include "app/interactive/panels.h"
 #include "app/interactive/session_script.h"
-#include "engine/reference.h"
-#include "render/font.h"
 #include "render/frame_renderer.h"
 #include "video/mp4_writer.h"
 #include "video/png_writer.h"
@@ -40,18 +38,15 @@ struct SessionClosed {  // the window it ran in was closed (droplab gui --sessio
   int line;
 };
 
-struct Input {  // one frame of synthetic input
-  ImVec2 pos{-1, -1};
-  bool down = false, ctrl = false, enter = false;
-  std::string chars;
-  static Input At(ImVec2 p, bool down = false, bool ctrl = false) {
-    Input in;
-    in.pos = p;
-    in.down = down;
-    in.ctrl = ctrl;
-    return in;
-  }
-};
+// One frame of synthetic input: the pointer at p.
+FrameInput At(ImVec2 p, bool down = false, bool ctrl = false) {
+  FrameInput in;
+  in.mouse_x = p.x;
+  in.mouse_y = p.y;
+  in.left_down = down;
+  in.ctrl = ctrl;
+  return in;
+}
 
 class Session {
  public:
@@ -60,33 +55,18 @@ class Session {
       : file_(std::move(file)),
         out_(std::move(out)),
         command_line_overrides_(std::move(overrides)),
-        present_(std::move(present)) {
-    view_.width = width;
-    view_.height = height;
-    view_.overlays[kOverlayInterface] = view_.overlays[kOverlayCaption] = true;
-  }
+        present_(std::move(present)),
+        core_(width, height) {}
   ~Session() {
     if (mp4_) mp4_->Close();
     if (png_) png_->Finish();
-    if (ImGui::GetCurrentContext()) ImGui::DestroyContext();
   }
 
   void Run(const std::vector<ScriptLine>& lines) {
     std::string error;
-    renderer_ = FrameRenderer::Create(view_.width, view_.height, &error);
-    if (!renderer_) throw InputError("renderer: " + error);
-    ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;
-    io.DeltaTime = 1.0f / 30;
-    io.DisplaySize = ImVec2(static_cast<float>(view_.width), static_cast<float>(view_.height));
-    io.KeyMap[ImGuiKey_Enter] = kEnterKey;
-    ImGui::StyleColorsDark();
-    // The renderer above has read this font already, so it is there.
-    io.Fonts->AddFontFromFileTTF(Font::kDefaultPath, 15.0f);
-    unsigned char* pixels = nullptr;
-    int w = 0, h = 0;
-    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);  // built before the first frame
+    if (!core_.Start(
+            1.0f, [](ImGuiIO& io) { io.KeyMap[ImGuiKey_Enter] = kEnterKey; }, &error))
+      throw InputError("renderer: " + error);
     for (const ScriptLine& l : lines) {
       line_ = l.number;
       if (Execute(l.command)) break;
@@ -99,13 +79,14 @@ class Session {
   }
 
   const WidgetInfo& Widget(const std::string& label) const {
-    const auto it = panels_->widgets().find(label);
-    if (it == panels_->widgets().end()) Fail("no widget \"" + label + "\" on screen");
+    const auto it = core_.panels().widgets().find(label);
+    if (it == core_.panels().widgets().end()) Fail("no widget \"" + label + "\" on screen");
     const WidgetInfo& w = it->second;
-    if (w.min.x < 0 || w.min.y < 0 || w.max.x > view_.width || w.max.y > view_.height) {
-      const bool small = view_.width < kPanelsWidth || view_.height < kPanelsHeight;
-      Fail("widget \"" + label + "\" lies outside the " + std::to_string(view_.width) + "x" +
-           std::to_string(view_.height) + " frame" +
+    if (w.min.x < 0 || w.min.y < 0 || w.max.x > core_.view().width ||
+        w.max.y > core_.view().height) {
+      const bool small = core_.view().width < kPanelsWidth || core_.view().height < kPanelsHeight;
+      Fail("widget \"" + label + "\" lies outside the " + std::to_string(core_.view().width) + "x" +
+           std::to_string(core_.view().height) + " frame" +
            (small ? ": the panels need a larger --size (1280x720 holds them all)"
                   : " (a defect: the panels are meant to fit 1280x720; please report the case)"));
     }
@@ -119,20 +100,20 @@ class Session {
 
   void Click(const std::string& label, bool ctrl = false) {
     const ImVec2 c = Centre(label);
-    Frame(Input::At(c));
-    Frame(Input::At(c, true, ctrl));
-    Frame(Input::At(c, false, ctrl));
+    Frame(At(c));
+    Frame(At(c, true, ctrl));
+    Frame(At(c, false, ctrl));
   }
 
   // A slider is ctrl-clicked (it becomes a text field, all selected); a text field is clicked
   // (it selects all on focus). Then VALUE is typed and Enter pressed.
   void TypeInto(const std::string& label, const std::string& text) {
     Click(label, /*ctrl=*/Widget(label).slider);
-    Input type;
-    type.chars = text;
+    FrameInput type;
+    type.text = text;
     Frame(type);
-    Input enter;
-    enter.enter = true;
+    FrameInput enter;
+    enter.keys = {kEnterKey};
     Frame(enter);
     Frame({});
   }
@@ -153,11 +134,11 @@ class Session {
     if (!start.slider) Fail("\"" + label + "\" is not a slider");
     const float y = std::floor(0.5f * (start.min.y + start.max.y));
     float x = SliderX(start, std::atof(start.value.c_str()));
-    Frame(Input::At(ImVec2(x, y)));
-    Frame(Input::At(ImVec2(x, y), true));
+    Frame(At(ImVec2(x, y)));
+    Frame(At(ImVec2(x, y), true));
     const float x1 = SliderX(start, target);
     constexpr int kMoves = 8;
-    for (int k = 1; k <= kMoves; ++k) Frame(Input::At(ImVec2(x + (x1 - x) * k / kMoves, y), true));
+    for (int k = 1; k <= kMoves; ++k) Frame(At(ImVec2(x + (x1 - x) * k / kMoves, y), true));
     x = x1;
     // ImGui puts the mouse on whole pixels, so the correction moves by whole pixels.
     const double per_pixel = (start.v_max - start.v_min) /
@@ -167,9 +148,9 @@ class Session {
       if (std::abs(shown - target) <= 1e-6 * std::max(1.0, std::abs(target))) break;
       const double pixels = std::round((target - shown) / per_pixel);
       x = std::floor(x) + static_cast<float>(pixels != 0 ? pixels : (target > shown ? 1 : -1));
-      Frame(Input::At(ImVec2(x, y), true));
+      Frame(At(ImVec2(x, y), true));
     }
-    Frame(Input::At(ImVec2(x, y)));
+    Frame(At(ImVec2(x, y)));
     Frame({});
   }
 
@@ -228,7 +209,7 @@ class Session {
     return false;
   }
   bool Do(const MarkCommand&) {
-    const EngineStatus s = engine_->Status();
+    const EngineStatus s = core_.engine().Status();
     marked_time_ = s.time;
     marked_step_ = static_cast<double>(s.step);
     return false;
@@ -258,18 +239,8 @@ class Session {
       Fail(e.what());
     }
     t_end_ = c.run.t_end;
-    if (!engine_) {
-      engine_ = std::make_unique<EngineThread>(c, /*start_paused=*/true,
-                                               /*publish_while_running=*/false);
-      panels_ = std::make_unique<Panels>(*engine_, view_);
-    } else {
-      engine_->Send({EngineCommand::kReset, 0, std::make_shared<Case>(c)});
-    }
-    panels_->ResetTo(path, overrides, c);
-    panels_->Log("loaded " + path);
-    view_.case_name = c.name;
-    engine_->WaitIdle();
-    n_main_ = engine_->LatestSnapshot().ParticlesOfPhase(c.params.main_phase);
+    // Lock-step: the engine publishes when it pauses, which it does at every frame's time.
+    core_.Load(c, path, overrides, EngineSettings{});
     Frame({});
     Frame({});  // auto-sized windows appear on their second frame
   }
@@ -282,19 +253,20 @@ class Session {
       const double t = c.time;
       if (t > t_end_ + 1e-12)
         Fail("wait " + what + " is past the case's time.end, " + std::to_string(t_end_) + " s");
-      if (!panels_->playing())
+      if (!core_.panels().playing())
         Fail("wait " + what + " while paused would never end: click \"Play\" first");
-      while (engine_->Status().time < t - 1e-12) {
-        if (!engine_->Status().error.empty()) Fail("the run blew up: " + engine_->Status().error);
+      while (core_.engine().Status().time < t - 1e-12) {
+        if (!core_.engine().Status().error.empty())
+          Fail("the run blew up: " + core_.engine().Status().error);
         Frame({});
       }
     } else {
-      if (!panels_->playing())
+      if (!core_.panels().playing())
         Fail("wait steady while paused would never end: click \"Play\" first");
       std::deque<double> recent;
       for (int k = 0; k < 20000; ++k) {
         Frame({});
-        const Diagnostics& d = engine_->Status().diagnostics;
+        const Diagnostics& d = core_.engine().Status().diagnostics;
         if (d.values.empty()) continue;
         recent.push_back(d.values.front());
         if (recent.size() > 20) recent.pop_front();
@@ -316,14 +288,14 @@ class Session {
         {"engine.damping", "damping.rate"},
         {"engine.dx", "particles.dx"},
         {"engine.shear_peak", "events.0.peak_speed"}};
-    const EngineStatus s = engine_->Status();
+    const EngineStatus s = core_.engine().Status();
     const auto alias = kAliases.find(name);
     const std::string key = alias != kAliases.end() ? alias->second : name;
     if (name == "time") {
       v = s.time;
     } else if (name == "step") {
       v = static_cast<double>(s.step);
-    } else if (const std::optional<double> value = NumberAt(engine_->CurrentCase(), key)) {
+    } else if (const std::optional<double> value = NumberAt(core_.engine().CurrentCase(), key)) {
       v = *value;
     } else if (std::isfinite(s.diagnostics.Get(name))) {
       v = s.diagnostics.Get(name);
@@ -349,7 +321,7 @@ class Session {
     }
     switch (c.against) {
       case ExpectCommand::kFrame:
-        want = snapshot_.time;  // the simulated time the current frame shows (its caption's)
+        want = core_.snapshot().time;  // the simulated time the current frame shows (its caption's)
         break;
       case ExpectCommand::kMark:
         if (name == "time")
@@ -392,7 +364,7 @@ class Session {
   // regression checks.
   void Screenshot(const ScreenshotCommand& c) {
     const std::string& name = c.file;
-    const droplab::Frame* shot = &frame_;
+    const droplab::Frame* shot = &core_.frame();
     droplab::Frame resized;
     if (c.width > 0) {
       const int width = c.width, height = c.height;
@@ -402,22 +374,22 @@ class Session {
         renderer = FrameRenderer::Create(width, height, &error);
         if (!renderer) Fail("renderer: " + error);
       }
-      View v = view_;
+      View v = core_.view();
       v.width = width;
       v.height = height;
-      resized = renderer->Render(snapshot_, v, nullptr);
+      resized = renderer->Render(core_.snapshot(), v, nullptr);
       shot = &resized;
     }
     const std::string path = Output(name);
     if (!WritePng(path, shot->width, shot->height, shot->rgba)) Fail("cannot write " + path);
-    panels_->Log("screenshot " + name);
+    core_.panels().Log("screenshot " + name);
   }
 
   bool recording() const { return mp4_ || png_; }
 
   void WaitForEngine() {
     const auto wait_start = std::chrono::steady_clock::now();
-    engine_->WaitIdle();
+    core_.engine().WaitIdle();
     engine_seconds_ +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wait_start).count();
   }
@@ -436,7 +408,7 @@ class Session {
   }
 
   void StartRecording() {
-    const RecordSettings& r = panels_->record_settings();
+    const RecordSettings& r = core_.panels().record_settings();
     std::string base = r.path;
     if (base.size() > 4 && base.compare(base.size() - 4, 4, ".mp4") == 0)
       base.resize(base.size() - 4);
@@ -445,8 +417,8 @@ class Session {
       record_error_ = base.empty() ? "Path is empty" : "choose MP4 or PNG";
     } else {
       if (r.mp4) {
-        mp4_ = Mp4Writer::Open(Output(base + ".mp4"), view_.width, view_.height, r.fps,
-                               &record_error_);
+        mp4_ = Mp4Writer::Open(Output(base + ".mp4"), core_.view().width, core_.view().height,
+                               r.fps, &record_error_);
       }
       if (r.png && record_error_.empty()) {
         std::error_code ec;
@@ -459,7 +431,7 @@ class Session {
       if (!record_error_.empty()) StopRecording();
     }
     png_frames_ = 0;
-    panels_->SetRecording(recording(), 0, record_error_);
+    core_.panels().SetRecording(recording(), 0, record_error_);
   }
 
   void StopRecording() {
@@ -468,52 +440,41 @@ class Session {
     if (png_ && !png_->Finish()) record_error_ = "a PNG frame could not be written";
     mp4_.reset();
     png_.reset();
-    panels_->SetRecording(false, frames, record_error_);
+    core_.panels().SetRecording(false, frames, record_error_);
   }
 
   // One frame: the engine steps to the frame's time first (while playing), then the panels
   // are drawn with that status and the frame with that snapshot, so that the Run panel and the
   // caption show the same time.
-  void Frame(const Input& in) {
+  void Frame(const FrameInput& in) {
     // Ctrl-C ends the session between frames; the destructor closes a movie being recorded.
     if (InterruptGuard::Interrupted()) throw SessionInterrupted{line_};
-    if (panels_->playing())
-      engine_->Send({EngineCommand::kRunUntil, panels_->NextFrameTime(engine_->Status().time)});
+    Panels& panels = core_.panels();
+    EngineThread& engine = core_.engine();
+    if (panels.playing())
+      engine.Send({EngineCommand::kRunUntil, panels.NextFrameTime(engine.Status().time)});
     WaitForEngine();
-    ImGuiIO& io = ImGui::GetIO();
-    io.MousePos = in.pos;
-    io.MouseDown[0] = in.down;
-    io.KeyCtrl = in.ctrl;
-    io.KeysDown[kEnterKey] = in.enter;
-    if (!in.chars.empty()) io.AddInputCharactersUTF8(in.chars.c_str());
-    ImGui::NewFrame();
-    const EngineStatus status = engine_->Status();
-    // The reference follows the parameters as the panels change them.
-    panels_->Draw(status, ReferenceAnswers(engine_->CurrentParams(), n_main_));
-    ImGui::Render();
-    if (const auto request = panels_->TakeRecordRequest()) {
-      if (*request)
-        StartRecording();
-      else
-        StopRecording();
-    }
-    WaitForEngine();  // what the panels sent (a slider, a reset) shows in this frame
-    snapshot_ = engine_->LatestSnapshot();
-    SetCaption(view_, engine_->CurrentParams());
-    frame_ = renderer_->Render(snapshot_, view_,
-                               panels_->show_panels() ? ImGui::GetDrawData() : nullptr);
-    if (present_ && !present_(frame_)) throw SessionClosed{line_};
+    const droplab::Frame& f = core_.DrawFrame(in, nullptr, [&] {
+      if (const auto request = panels.TakeRecordRequest()) {
+        if (*request)
+          StartRecording();
+        else
+          StopRecording();
+      }
+      WaitForEngine();  // what the panels sent (a slider, a reset) shows in this frame
+    });
+    if (present_ && !present_(f)) throw SessionClosed{line_};
     ++frames_;
-    if (mp4_) mp4_->Write(frame_.rgba);
-    if (png_) png_->Write(png_frames_++, frame_.width, frame_.height, frame_.rgba);
-    if (recording()) panels_->SetRecording(true, mp4_ ? mp4_->frames() : png_frames_);
+    if (mp4_) mp4_->Write(f.rgba);
+    if (png_) png_->Write(png_frames_++, f.width, f.height, f.rgba);
+    if (recording()) panels.SetRecording(true, mp4_ ? mp4_->frames() : png_frames_);
   }
 
  public:
   // What the session cost (for the benchmark): frames, engine steps, wall time, and of it the
   // time the engine was stepping (the rest is panels, drawing and encoding: lock-step).
   void PrintSummary(double seconds) const {
-    const long long steps = engine_ ? engine_->Status().step : 0;
+    const long long steps = core_.loaded() ? core_.engine().Status().step : 0;
     std::fprintf(
         stderr,
         "session: %lld frames, %lld steps in %.2f s: %.1f steps/s; engine stepping %.2f s\n",
@@ -525,21 +486,15 @@ class Session {
   std::vector<std::string> command_line_overrides_;     // --set, applied to every load
   std::function<bool(const droplab::Frame&)> present_;  // the window's, or empty
   int line_ = 0;
-  View view_;
   double t_end_ = 0;
   long long frames_ = 0, png_frames_ = 0;
   double engine_seconds_ = 0;
   std::string record_error_;
-  int n_main_ = 0;
   double marked_time_ = 0, marked_step_ = 0;
-  std::unique_ptr<FrameRenderer> renderer_;
   std::map<std::pair<int, int>, std::unique_ptr<FrameRenderer>> small_renderers_;
-  Snapshot snapshot_;  // the one the current frame shows
-  std::unique_ptr<EngineThread> engine_;
-  std::unique_ptr<Panels> panels_;
   std::unique_ptr<Mp4Writer> mp4_;
   std::unique_ptr<PngSequenceWriter> png_;
-  droplab::Frame frame_;
+  InteractiveCore core_;
 };
 
 }  // namespace
