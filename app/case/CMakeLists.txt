@@ -4,7 +4,7 @@
 # FFmpeg.
 add_library(droplab_case STATIC case_file.cpp case_estimate.cpp case_keys.cpp parameter_table.cpp
   state_file.cpp
-  outputs.cpp run_driver.cpp run_case.cpp validation_runs.cpp vtk_file.cpp
+  key_rules.cpp outputs.cpp run_driver.cpp run_case.cpp validation_runs.cpp vtk_file.cpp
   sweep_plan.cpp summary_file.cpp)
 target_include_directories(droplab_case PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(droplab_case PUBLIC droplab_engine tomlplusplus::tomlplusplus)

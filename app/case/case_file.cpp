@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "app/case/case_estimate.h"
+#include "app/case/key_rules.h"
 #include "app/case/parameter_table.h"
 #include "engine/kernel.h"
 
@@ -262,186 +263,28 @@ const toml::node* At(const toml::table& root, const std::string& path) {
   return root.at_path(path).node();
 }
 
-void CheckInside(const std::string& file, const toml::node* n, const std::string& key,
-                 const Params& p, const Vec2& lo, const Vec2& hi) {
-  const double tol = 1e-9 * (p.domain_max - p.domain_min).norm();
-  if (lo.x() < p.domain_min.x() - tol || lo.y() < p.domain_min.y() - tol ||
-      hi.x() > p.domain_max.x() + tol || hi.y() > p.domain_max.y() + tol)
-    Fail(file, n, key,
-         "the region reaches outside the domain [" + std::to_string(p.domain_min.x()) + ", " +
-             std::to_string(p.domain_max.x()) + "] x [" + std::to_string(p.domain_min.y()) + ", " +
-             std::to_string(p.domain_max.y()) + "] m");
-}
-
-// The box and its walls: sizes, layers, periodic axes.
-void CheckBox(const std::string& file, const toml::table& root, const Params& p) {
-  if (!(p.domain_max.x() > p.domain_min.x()))
-    Fail(file, At(root, "domain.x_max"), "domain.x_max", "expected a value above domain.x_min");
-  if (!(p.domain_max.y() > p.domain_min.y()))
-    Fail(file, At(root, "domain.y_max"), "domain.y_max", "expected a value above domain.y_min");
-
-  const double support = 2 * p.h();
-  for (int s = 0; s < 4; ++s) {
-    const WallSpec& w = p.walls[s];
-    const std::string wall = std::string("walls.") + kSideNames[s];
-    if (!w.present) continue;
-    if (w.layers * p.dx < support * (1 - 1e-9)) {
-      std::ostringstream o;
-      o << w.layers << " layers are " << w.layers * p.dx
-        << " m thick, thinner than the kernel support 2h = " << support << " m; expected at least "
-        << static_cast<int>(std::ceil(support / p.dx - 1e-9));
-      Fail(file, At(root, wall + ".layers"), wall + ".layers", o.str());
+// The rules between keys (key_rules.h) asked of a parsed file.
+class TomlRules : public RuleContext {
+ public:
+  TomlRules(const std::string& file, const toml::table& root) : file_(file), root_(root) {}
+  bool Written(const std::string& path) const override { return At(root_, path) != nullptr; }
+  [[noreturn]] void Fail(const std::string& at, const std::string& key,
+                         const std::string& what) const override {
+    // The nearest enclosing table that is written: "fill[0].x_min", "fill[0]", "fill".
+    std::string path = at;
+    const toml::node* n = At(root_, path);
+    while (n == nullptr && !path.empty()) {
+      const size_t cut = path.find_last_of(".[");
+      path = cut == std::string::npos ? "" : path.substr(0, cut);
+      if (!path.empty()) n = At(root_, path);
     }
-    const int axis = (s == kLeft || s == kRight) ? 0 : 1;
-    if (p.periodic[axis])
-      Fail(file, At(root, wall), wall,
-           std::string("a wall on a periodic axis (domain.periodic_") + (axis ? "y" : "x") +
-               " = true)");
+    throw InputError(Where(file_, n) + ": " + (key.empty() ? "" : key + ": ") + what);
   }
-  for (int axis = 0; axis < 2; ++axis) {
-    const std::string periodic = axis ? "domain.periodic_y" : "domain.periodic_x";
-    const double length = p.domain_max[axis] - p.domain_min[axis];
-    if (p.periodic[axis] && length < 3 * support)
-      Fail(file, At(root, periodic), periodic,
-           "a periodic axis must be at least three kernel supports (" +
-               std::to_string(3 * support) + " m) long");
-    const double cells = length / p.dx;
-    const std::string max = axis ? "domain.y_max" : "domain.x_max";
-    if (std::abs(cells - std::round(cells)) > 1e-6)
-      Fail(file, At(root, max), max,
-           "the box must hold a whole number of particles.dx; it holds " + std::to_string(cells));
-  }
-}
 
-// Keys that need others: a ramp's order, the force model's friction, buoyancy's closed box.
-void CheckKeyPairs(const std::string& file, const toml::table& root, const Params& p) {
-  if (p.GravityRamps() && p.gravity_ramp_end < p.gravity_ramp_start)
-    Fail(file, At(root, "gravity.ramp_end"), "gravity.ramp_end",
-         "expected a time at or after gravity.ramp_start (" + ShowNumber(p.gravity_ramp_start) +
-             " s)");
-  if (p.line_friction > 0 && p.contact_model != ContactModel::kForce)
-    Fail(file, At(root, "surface.line_friction"), "surface.line_friction",
-         "acts on contact lines moved by forces only: set surface.contact_model = \"force\" "
-         "too");
-  if (p.gravity_form == GravityForm::kBuoyancy)
-    for (int s = 0; s < 4; ++s)
-      if (p.SideOpen(s))
-        Fail(file, At(root, "gravity.form"), "gravity.form",
-             std::string("\"buoyancy\" needs a closed box, but the ") + kSideNames[s] +
-                 " side is open (no wall, not periodic): a free surface needs \"full\"");
-}
-
-// Each fill region has the keys of its shape and lies in the box.
-void CheckFills(const std::string& file, const toml::table& root, const Params& p) {
-  const toml::array& fills = *root.get("fill")->as_array();
-  for (size_t e = 0; e < p.fills.size(); ++e) {
-    const toml::node& t = *fills.get(e);
-    const FillRegion& r = p.fills[e];
-    const auto require = [&](std::initializer_list<const char*> names, const char* shape) {
-      for (const char* name : names)
-        if (!t.as_table()->contains(name))
-          Fail(file, &t, std::string("fill[].") + name,
-               std::string("missing; expected a number (m) for a ") + shape);
-    };
-    if (r.shape == Shape::kRectangle) {
-      require({"x_min", "x_max", "y_min", "y_max"}, "rectangle");
-      if (!(r.max.x() > r.min.x() && r.max.y() > r.min.y()))
-        Fail(file, &t, "fill[]", "expected x_max > x_min and y_max > y_min");
-      CheckInside(file, &t, "fill[]", p, r.min, r.max);
-    } else {
-      require({"centre_x", "centre_y"}, r.shape == Shape::kCircle ? "circle" : "ellipse");
-      if (r.shape == Shape::kCircle)
-        require({"radius"}, "circle");
-      else
-        require({"radius_x", "radius_y"}, "ellipse");
-      CheckInside(file, &t, "fill[]", p, r.centre - r.radii, r.centre + r.radii);
-    }
-  }
-}
-
-// What the diagnostics need of the case.
-void CheckDiagnostics(const std::string& file, const toml::table& root, const Params& p) {
-  if (p.diagnostics == DiagnosticsKind::kDrop && !p.walls[p.diagnostics_wall].present)
-    Fail(file,
-         At(root, "diagnostics.wall") ? At(root, "diagnostics.wall") : At(root, "diagnostics"),
-         "diagnostics.wall",
-         std::string("the drop's wall \"") + kSideNames[p.diagnostics_wall] +
-             "\" is not in the case; expected a side with a [walls." +
-             kSideNames[p.diagnostics_wall] + "] table");
-  if (p.diagnostics == DiagnosticsKind::kMeniscus && At(root, "diagnostics.level") == nullptr)
-    Fail(file, At(root, "diagnostics"), "diagnostics.level",
-         "missing; expected a number (m) for a meniscus");
-}
-
-// The sound speed the case leaves out: 10 v_max, the paper's rule for about 1 % density
-// variation.
-void DefaultSoundSpeed(Params& p) {
-  if (p.sound_speed == 0) {
-    double length = p.domain_max.x() - p.domain_min.x();
-    for (const FillRegion& r : p.fills)
-      if (r.shape != Shape::kRectangle) length = std::min(length, r.radii.minCoeff());
-    double v_max = std::sqrt(p.sigma / (p.MinRestDensity() * length));
-    for (const ShearEvent& e : p.events) v_max = std::max(v_max, std::abs(e.peak_speed));
-    p.sound_speed = 10 * v_max;
-  }
-}
-
-// What one key cannot say alone: the box and its walls, the regions for their shapes, the
-// defaults that follow from other keys.
-void CheckTogether(const std::string& file, const toml::table& root, Params& p) {
-  CheckBox(file, root, p);
-  CheckKeyPairs(file, root, p);
-  CheckFills(file, root, p);
-  DefaultSoundSpeed(p);
-  CheckDiagnostics(file, root, p);
-}
-
-// Each wall's hysteresis window: its own ends, else the surface's, else its static angle; refused
-// unless receding <= contact angle <= advancing. Messages name the key that was given.
-void CheckWindows(const std::string& file, const toml::table& root, Case& c) {
-  for (int s = 0; s < 4; ++s) {
-    WallSpec& w = c.params.walls[s];
-    const std::string wall = std::string("walls.") + kSideNames[s];
-    const auto key_of = [&](const std::string& name) {
-      return At(root, wall + "." + name) ? wall + "." + name : "surface." + name;
-    };
-    if (std::isnan(w.advancing_angle_deg)) w.advancing_angle_deg = c.advancing_angle_deg;
-    if (std::isnan(w.receding_angle_deg)) w.receding_angle_deg = c.receding_angle_deg;
-    if (!w.present) continue;
-    const std::string adv = key_of("advancing_angle"), rec = key_of("receding_angle"),
-                      angle = key_of("contact_angle");
-    const auto show = [](double v) { return ShowNumber(v) + " deg"; };
-    const std::string window = "the hysteresis window [" + show(w.receding()) + ", " +
-                               show(w.advancing()) + "] of " + wall;
-    const std::string expected = "; expected receding <= contact angle <= advancing";
-    if (!std::isnan(w.receding_angle_deg) && !std::isnan(w.advancing_angle_deg) &&
-        w.receding_angle_deg > w.advancing_angle_deg)
-      Fail(file, At(root, rec), rec,
-           show(w.receding()) + " is above the advancing angle (" + adv + " = " +
-               show(w.advancing()) + ")" + expected);
-    const bool below = w.contact_angle_deg < w.receding();
-    if (below || w.contact_angle_deg > w.advancing()) {
-      // Blame the end that was given; with neither given the window is the angle itself.
-      const std::string key = below ? rec : adv;
-      Fail(file, At(root, key), key,
-           "the contact angle (" + angle + " = " + show(w.contact_angle_deg) + ") lies outside " +
-               window + expected);
-    }
-  }
-}
-
-// Refuses, before anything is allocated, a case that would not fit the memory limit.
-void CheckResources(const std::string& file, const toml::node* limit_node, const Case& c) {
-  const CaseEstimate e = EstimateCase(c);
-  if (e.bytes <= c.memory_limit_bytes) return;
-  std::ostringstream o;
-  o.precision(3);
-  o << "particles.dx = " << c.params.dx << " m gives up to " << e.fluid_sites << " fluid and "
-    << e.wall << " wall particles, about " << e.bytes / 1e9 << " GB, over the limit of "
-    << c.memory_limit_bytes / 1e9 << " GB" << (limit_node ? "" : " (half this machine's memory)")
-    << "; raise limits.memory_gb if that is meant";
-  throw InputError(Where(file, limit_node) + ": " + o.str());
-}
+ private:
+  const std::string& file_;
+  const toml::table& root_;
+};
 
 }  // namespace
 
@@ -473,9 +316,8 @@ Case LoadCaseText(const std::string& text, const std::string& path,
   c.name = std::filesystem::path(path).stem().string();
   c.memory_limit_bytes = DefaultMemoryLimit();
   ReadKeys(path, root, c);
-  CheckTogether(path, root, c.params);
-  CheckWindows(path, root, c);
-  CheckResources(path, At(root, "limits.memory_gb"), c);
+  const TomlRules rules(path, root);
+  for (const KeyRule& rule : KeyRules()) rule.check(c, rules);
   return c;
 }
 

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/case/key_rules.h"
 #include "app/case/parameter_table.h"
 #include "app/case/run_case.h"
 #include "app/cli/check_command.h"
@@ -363,7 +364,8 @@ int Dispatch(const std::string& command, Commands& c) {
   if (command == "check") return Check(c.check);
   if (command == "plot") return Plot(c.plot);
   if (command == "sweep") return Sweep(c.sweep);
-  std::fputs(CaseKeysMarkdown().c_str(), stdout);  // keys
+  std::fputs(CaseKeysMarkdown().c_str(), stdout);  // keys, then the rules between them
+  std::fputs(("\n" + KeyRulesMarkdown()).c_str(), stdout);
   return 0;
 }
 
@@ -383,7 +385,8 @@ int Main(int argc, char** argv) {
   DeclareCheck(app, c);
   DeclarePlot(app, c);
   DeclareSweep(app, c);
-  app.add_subcommand("keys", "print every case-file key as a Markdown table");
+  app.add_subcommand("keys",
+                     "print every case-file key, then the rules between keys, as Markdown tables");
   std::string commands;
   bool known = false;
   for (const CLI::App* sub : std::as_const(app).get_subcommands(nullptr)) {
