@@ -49,8 +49,9 @@ namespace droplab {
 // d rho / dt from the current positions and the velocities the particles move with, `vel`
 // (the state's own, or the transport velocity of transport_velocity.h); walls enter with zero
 // velocity.
-void Continuity(const PairList& pairs, const std::vector<Vec2>& vel, State& state);
-void EquationOfState(const Params& params, State& state);
+void Continuity(const PairList& pairs, const std::vector<Vec2>& vel, Kinematics& kin);
+// pressure and volume from rho.
+void EquationOfState(const Params& params, Kinematics& kin);
 // beta above, for the kernel and the lattice spacing dx.
 double ArtificialStressGradientShare(const CubicSpline2D& kernel, double dx);
 // What particle j brings to the momentum sum of a fluid particle of phase q: for a wall, the
@@ -60,9 +61,11 @@ struct MomentumSide {
   double rho, mass, stress, viscosity;  // stress: R_j
 };
 
-// `damping` is the drag rate in force now (0 when off); `beta` the share subtracted from f^4
+// accel from the kinematics and accel_surface, at `time` (the body force's ramp). `damping` is
+// the drag rate in force now (0 when off); `beta` the share subtracted from f^4
 // (ArtificialStressGradientShare, or 0 for the paper's form); `sides` is scratch.
 void Momentum(const Params& params, const CubicSpline2D& kernel, const PairList& pairs,
-              double damping, double beta, State& state, std::vector<MomentumSide>& sides);
+              double damping, double beta, double time, const Kinematics& kin, Forces& out,
+              std::vector<MomentumSide>& sides);
 
 }  // namespace droplab

@@ -64,7 +64,9 @@ struct PairList {
   PeriodicBox box;
   int begin(int i) const { return offset[i]; }
   int end(int i) const { return offset[i] + count[i]; }
-  Vec2 xij(const State& s, int i, int k) const { return box.Separation(s.pos[i], s.pos[j[k]]); }
+  Vec2 xij(const Kinematics& s, int i, int k) const {
+    return box.Separation(s.pos[i], s.pos[j[k]]);
+  }
 };
 
 // Thread t's share [lo, hi) of the items [first, last) when `threads` threads share them by

@@ -148,13 +148,13 @@ void Solver::WallsStage(double dt) {
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < s.n_fluid; ++i) s.rho[i] += dt * s.drho[i];
   EquationOfState(params_, s);
-  AssignWallColour(params_, kernel_, neighbours_, s, wall_readings_);
-  ExtrapolateWalls(params_, pairs_, s);
+  AssignWallColour(params_, kernel_, neighbours_, /*lagged=*/s, s.colour, wall_readings_);
+  ExtrapolateWalls(params_, pairs_, s.time, s);
 }
 
-void Solver::ColourStage(double) { SmoothColour(kernel_, pairs_, state_); }
+void Solver::ColourStage(double) { SmoothColour(kernel_, pairs_, state_, state_); }
 
-void Solver::NormalsStage(double) { ColourNormals(params_, pairs_, state_); }
+void Solver::NormalsStage(double) { ColourNormals(params_, pairs_, state_, state_); }
 
 // The contact lines and what the contact model does to the normals near them.
 void Solver::AdhesionStage(double) {
@@ -169,18 +169,20 @@ void Solver::AdhesionStage(double) {
   }
 }
 
-void Solver::CurvatureStage(double) { Curvature(pairs_, params_.curvature_from_walls, state_); }
+void Solver::CurvatureStage(double) {
+  Curvature(pairs_, params_.curvature_from_walls, state_, state_);
+}
 
 // The surface force, momentum (pressure, viscosity, body force, drag), a shear drive, and the
 // contact lines' own forces or holds.
 void Solver::ForcesStage(double dt) {
   State& s = state_;
   if (params_.surface_force == SurfaceForceKind::kStress)
-    SurfaceStressForce(params_, pairs_, s, stress_scratch_);
+    SurfaceStressForce(params_, pairs_, s, s, s, stress_scratch_);
   else
-    SurfaceForce(params_, s);
+    SurfaceForce(params_, s, s, s);
   const double damping = s.time < params_.damping_until ? params_.damping_rate : 0.0;
-  Momentum(params_, kernel_, pairs_, damping, stress_offset_, s, momentum_scratch_);
+  Momentum(params_, kernel_, pairs_, damping, stress_offset_, s.time, s, s, momentum_scratch_);
   for (size_t e = 0; e < params_.events.size(); ++e)
     if (params_.events[e].kind == ShearKind::kDrive && event_done_[e])
       ApplyShearDrive(params_, params_.events[e], s);

@@ -30,10 +30,15 @@
 
 namespace droplab {
 
-void SmoothColour(const CubicSpline2D& kernel, const PairList& pairs, State& state);
+// Each stage reads the groups it takes as const and writes the ones it takes as not (state.h).
+// cbar from colour.
+void SmoothColour(const CubicSpline2D& kernel, const PairList& pairs, const Kinematics& kin,
+                  InterfaceFields& itf);
 // Fluid particles, and wall particles too where Params::curvature_from_walls (the others keep
 // a zero, unreliable normal).
-void ColourNormals(const Params& params, const PairList& pairs, State& state);
+// normal, unit_normal and reliable from cbar.
+void ColourNormals(const Params& params, const PairList& pairs, const Kinematics& kin,
+                   InterfaceFields& itf);
 // Needs the unit normals after the contact-angle correction.
 // The wall particles' turned normals all point the same way: they continue the interface into
 // the wall straight, with no curvature. Summed in (METHOD.md), they make up about half of a
@@ -43,11 +48,14 @@ void ColourNormals(const Params& params, const PairList& pairs, State& state);
 // its cap (README, "Where the method differs", has the measured effect). Left out,
 // CSPM renormalises over the fluid neighbours, whose normals carry the curvature, and the
 // contact angle still enters through the turned first layer and the wall colour.
-void Curvature(const PairList& pairs, bool from_walls, State& state);
-void SurfaceForce(const Params& params, State& state);
+// curvature from unit_normal and reliable.
+void Curvature(const PairList& pairs, bool from_walls, const Kinematics& kin, InterfaceFields& itf);
+// accel_surface: sigma kappa n / rho_mean (CSF).
+void SurfaceForce(const Params& params, const Kinematics& kin, const InterfaceFields& itf,
+                  Forces& out);
 // The divergence of the surface stress above into accel_surface; `stress` is scratch. Needs the
 // normals of the wall particles too (ColourNormals computes them for this force).
-void SurfaceStressForce(const Params& params, const PairList& pairs, State& state,
-                        std::vector<Mat2>& stress);
+void SurfaceStressForce(const Params& params, const PairList& pairs, const Kinematics& kin,
+                        const InterfaceFields& itf, Forces& out, std::vector<Mat2>& stress);
 
 }  // namespace droplab

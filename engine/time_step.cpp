@@ -33,9 +33,10 @@ StepLimits ComputeStepLimits(const Params& p, const State& s) {
   for (const Phase& ph : p.phases) nu_max = std::max(nu_max, ph.viscosity / ph.rest_density);
   StepLimits l;
   l.force = a_max > 0 ? 0.25 * std::sqrt(h / a_max) : kInf;
-  l.capillary = p.sigma > 0
-                    ? 0.25 * std::sqrt(p.MinRestDensity() * h * h * h / (2 * std::numbers::pi * p.sigma))
-                    : kInf;
+  l.capillary =
+      p.sigma > 0
+          ? 0.25 * std::sqrt(p.MinRestDensity() * h * h * h / (2 * std::numbers::pi * p.sigma))
+          : kInf;
   l.viscous = nu_max > 0 ? 0.125 * h * h / nu_max : kInf;
   l.acoustic = p.acoustic_cfl * h / (p.sound_speed + v_max);
   double rate = p.damping_rate;

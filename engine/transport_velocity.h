@@ -20,7 +20,7 @@ namespace droplab {
 
 // a_t of every fluid particle into `a` (resized to n_fluid), from the pairs and volumes of the
 // last evaluation at the current positions.
-void TransportAcceleration(const PairList& pairs, double transport_pressure, const State& state,
+void TransportAcceleration(const PairList& pairs, double transport_pressure, const Kinematics& kin,
                            std::vector<Vec2>& a);
 
 }  // namespace droplab

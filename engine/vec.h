@@ -1,8 +1,8 @@
 #pragma once
 // Small fixed-size linear algebra used everywhere in the engine.
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/LU>
-#include <Eigen/Cholesky>
 
 namespace droplab {
 using Vec2 = Eigen::Vector2d;

@@ -78,7 +78,7 @@ void BuildReadings(const Params& p, const State& s, const NeighbourList& neighbo
 }  // namespace
 
 void AssignWallColour(const Params& p, const CubicSpline2D& kernel, const NeighbourList& neighbours,
-                      State& s, WallReadings& readings) {
+                      const State& s, std::vector<double>& colour, WallReadings& readings) {
   const CellGrid& grid = neighbours.grid();
   const int nw = s.n_wall();
   if (readings.built_at_rebuild != neighbours.rebuilds()) BuildReadings(p, s, neighbours, readings);
@@ -132,7 +132,7 @@ void AssignWallColour(const Params& p, const CubicSpline2D& kernel, const Neighb
     } else {
       c = straight();
     }
-    s.colour[s.n_fluid + k] = c >= 0 ? c : 0.0;
+    colour[s.n_fluid + k] = c >= 0 ? c : 0.0;
   }
 }
 

@@ -6,14 +6,14 @@
 
 namespace droplab {
 
-void ExtrapolateWalls(const Params& p, const PairList& pairs, State& s) {
+void ExtrapolateWalls(const Params& p, const PairList& pairs, double time, Kinematics& s) {
   const double B = p.TaitB();
   const int n = s.size();
   // The hydrostatic step from fluid particle j to the wall is rho_j g_j . (x_w - x_j), g_j its
   // body force (momentum.h): g (1 - rho_ref / rho_0) in the buoyancy form, g in the full one.
   std::vector<double> body_share(p.phases.size());
   const double rho_ref = p.HydrostaticReferenceDensity();
-  const Vec2 g = p.GravityAt(s.time);
+  const Vec2 g = p.GravityAt(time);
   for (size_t k = 0; k < body_share.size(); ++k)
     body_share[k] = 1.0 - rho_ref / p.phases[k].rest_density;
   ForEachParticle(pairs, s.n_fluid, n, [&](int i) {

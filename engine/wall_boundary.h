@@ -14,6 +14,8 @@
 
 namespace droplab {
 
-void ExtrapolateWalls(const Params& params, const PairList& pairs, State& state);
+// The walls' pressure, density factor and velocity from the fluid's, at `time` (the body
+// force's ramp).
+void ExtrapolateWalls(const Params& params, const PairList& pairs, double time, Kinematics& kin);
 
 }  // namespace droplab

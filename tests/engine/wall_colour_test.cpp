@@ -34,7 +34,7 @@ void CheckContinuedLine(double theta_deg) {
   const Solver solver(p, std::move(s), /*resume=*/true);
   State walls = solver.state();
   WallReadings readings;
-  AssignWallColour(p, solver.kernel(), solver.neighbours(), walls, readings);
+  AssignWallColour(p, solver.kernel(), solver.neighbours(), walls, walls.colour, readings);
 
   int checked = 0, partial = 0;
   for (int k = 0; k < walls.n_wall(); ++k) {
