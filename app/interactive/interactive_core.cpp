@@ -1,6 +1,7 @@
 #include "app/interactive/interactive_core.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <iterator>
 
 #include "app/interactive/caption.h"
@@ -16,6 +17,9 @@ InteractiveCore::InteractiveCore(int width, int height) {
 }
 
 InteractiveCore::~InteractiveCore() {
+  // A movie being recorded is closed and playable however the front end stops.
+  if (mp4_) mp4_->Close();
+  if (png_) png_->Finish();
   if (imgui_) ImGui::DestroyContext();
 }
 
@@ -98,7 +102,45 @@ const Frame& InteractiveCore::DrawFrame(const FrameInput& in, const std::functio
   SetCaption(view_, engine_->CurrentParams());
   frame_ =
       renderer_->Render(snapshot_, view_, panels_->show_panels() ? ImGui::GetDrawData() : nullptr);
+  if (mp4_) mp4_->Write(frame_.rgba);
+  if (png_) png_->Write(png_frames_++, frame_.width, frame_.height, frame_.rgba);
+  if (recording()) panels_->SetRecording(true, mp4_ ? mp4_->frames() : png_frames_);
   return frame_;
+}
+
+void InteractiveCore::StartRecording(const std::function<std::string(const std::string&)>& output) {
+  const RecordSettings& r = panels_->record_settings();
+  std::string base = r.path;
+  if (base.size() > 4 && base.compare(base.size() - 4, 4, ".mp4") == 0)
+    base.resize(base.size() - 4);
+  record_error_.clear();
+  if (base.empty() || (!r.mp4 && !r.png)) {
+    record_error_ = base.empty() ? "Path is empty" : "choose MP4 or PNG";
+  } else {
+    if (r.mp4)
+      mp4_ =
+          Mp4Writer::Open(output(base + ".mp4"), view_.width, view_.height, r.fps, &record_error_);
+    if (r.png && record_error_.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(output(base), ec);
+      if (ec)
+        record_error_ = "cannot make " + output(base) + ": " + ec.message();
+      else
+        png_ = std::make_unique<PngSequenceWriter>(output(base), 1);
+    }
+    if (!record_error_.empty()) StopRecording();
+  }
+  png_frames_ = 0;
+  panels_->SetRecording(recording(), 0, record_error_);
+}
+
+void InteractiveCore::StopRecording() {
+  const long long frames = mp4_ ? mp4_->frames() : png_frames_;
+  if (mp4_ && !mp4_->Close()) record_error_ = "the MP4 could not be finished";
+  if (png_ && !png_->Finish()) record_error_ = "a PNG frame could not be written";
+  mp4_.reset();
+  png_.reset();
+  panels_->SetRecording(false, frames, record_error_);
 }
 
 }  // namespace droplab

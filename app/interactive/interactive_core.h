@@ -2,8 +2,9 @@
 // What both interactive front ends drive (`droplab session`, session.h, and `droplab gui`,
 // app/gui/gui.h): the engine thread, the panels, the renderer and the view, and one frame:
 // the front end's input to ImGui, the panels drawn with the engine's status, the front end's
-// own windows, then the latest snapshot drawn with the panels over it. How the engine is driven
-// between frames (in lock-step on simulated time, or free) is the front end's.
+// own windows, then the latest snapshot drawn with the panels over it, and written to a movie
+// while recording. How the engine is driven between frames (in lock-step on simulated time, or
+// free) and whether recording is offered are the front end's.
 #include <imgui.h>
 
 #include <chrono>
@@ -17,6 +18,8 @@
 #include "app/interactive/panels.h"
 #include "render/frame_renderer.h"
 #include "render/view.h"
+#include "video/mp4_writer.h"
+#include "video/png_writer.h"
 
 namespace droplab {
 
@@ -62,8 +65,17 @@ class InteractiveCore {
   // data made, then `after_ui` (the front end acting on what was asked: keys, a recording);
   // then the latest snapshot drawn, captioned with the engine's parameters, the panels over it
   // while they are shown.
+  // While recording, the frame is written too.
   const Frame& DrawFrame(const FrameInput& in, const std::function<void()>& ui,
                          const std::function<void()>& after_ui);
+
+  // Records the frames drawn from now on as the Record panel is set: an MP4 (its path without
+  // .mp4, then .mp4) and/or a folder of PNG frames, each at `output(name)` (the front end's
+  // output folder). The panel shows what came of it; record_error() says why it did not start.
+  void StartRecording(const std::function<std::string(const std::string&)>& output);
+  void StopRecording();  // the movie closed and playable; the panel shows the frames written
+  bool recording() const { return mp4_ || png_; }
+  const std::string& record_error() const { return record_error_; }
 
   EngineThread& engine() { return *engine_; }
   const EngineThread& engine() const { return *engine_; }
@@ -85,6 +97,10 @@ class InteractiveCore {
   EngineStatus status_;
   int n_main_ = 0;  // the main phase's particles: the reference answers' drop area
   Frame frame_;
+  std::unique_ptr<Mp4Writer> mp4_;
+  std::unique_ptr<PngSequenceWriter> png_;
+  long long png_frames_ = 0;
+  std::string record_error_;
   bool imgui_ = false;
 };
 

@@ -23,8 +23,6 @@
 #include "app/interactive/panels.h"
 #include "app/interactive/session_script.h"
 #include "render/frame_renderer.h"
-#include "video/mp4_writer.h"
-#include "video/png_writer.h"
 
 namespace droplab {
 namespace {
@@ -57,10 +55,6 @@ class Session {
         command_line_overrides_(std::move(overrides)),
         present_(std::move(present)),
         core_(width, height) {}
-  ~Session() {
-    if (mp4_) mp4_->Close();
-    if (png_) png_->Finish();
-  }
 
   void Run(const std::vector<ScriptLine>& lines) {
     std::string error;
@@ -385,7 +379,7 @@ class Session {
     core_.panels().Log("screenshot " + name);
   }
 
-  bool recording() const { return mp4_ || png_; }
+  bool recording() const { return core_.recording(); }
 
   void WaitForEngine() {
     const auto wait_start = std::chrono::steady_clock::now();
@@ -404,43 +398,7 @@ class Session {
     TypeInto("Path", mp4 ? file.substr(0, file.size() - 4) : file);
     Click("Record");
     Frame({});
-    if (!recording()) Fail("recording did not start: " + record_error_);
-  }
-
-  void StartRecording() {
-    const RecordSettings& r = core_.panels().record_settings();
-    std::string base = r.path;
-    if (base.size() > 4 && base.compare(base.size() - 4, 4, ".mp4") == 0)
-      base.resize(base.size() - 4);
-    record_error_.clear();
-    if (base.empty() || (!r.mp4 && !r.png)) {
-      record_error_ = base.empty() ? "Path is empty" : "choose MP4 or PNG";
-    } else {
-      if (r.mp4) {
-        mp4_ = Mp4Writer::Open(Output(base + ".mp4"), core_.view().width, core_.view().height,
-                               r.fps, &record_error_);
-      }
-      if (r.png && record_error_.empty()) {
-        std::error_code ec;
-        std::filesystem::create_directories(Output(base), ec);
-        if (ec)
-          record_error_ = "cannot make " + Output(base) + ": " + ec.message();
-        else
-          png_ = std::make_unique<PngSequenceWriter>(Output(base), 1);
-      }
-      if (!record_error_.empty()) StopRecording();
-    }
-    png_frames_ = 0;
-    core_.panels().SetRecording(recording(), 0, record_error_);
-  }
-
-  void StopRecording() {
-    const long long frames = mp4_ ? mp4_->frames() : png_frames_;
-    if (mp4_ && !mp4_->Close()) record_error_ = "the MP4 could not be finished";
-    if (png_ && !png_->Finish()) record_error_ = "a PNG frame could not be written";
-    mp4_.reset();
-    png_.reset();
-    core_.panels().SetRecording(false, frames, record_error_);
+    if (!recording()) Fail("recording did not start: " + core_.record_error());
   }
 
   // One frame: the engine steps to the frame's time first (while playing), then the panels
@@ -457,17 +415,14 @@ class Session {
     const droplab::Frame& f = core_.DrawFrame(in, nullptr, [&] {
       if (const auto request = panels.TakeRecordRequest()) {
         if (*request)
-          StartRecording();
+          core_.StartRecording([this](const std::string& name) { return Output(name); });
         else
-          StopRecording();
+          core_.StopRecording();
       }
       WaitForEngine();  // what the panels sent (a slider, a reset) shows in this frame
     });
     if (present_ && !present_(f)) throw SessionClosed{line_};
     ++frames_;
-    if (mp4_) mp4_->Write(f.rgba);
-    if (png_) png_->Write(png_frames_++, f.width, f.height, f.rgba);
-    if (recording()) panels.SetRecording(true, mp4_ ? mp4_->frames() : png_frames_);
   }
 
  public:
@@ -487,13 +442,10 @@ class Session {
   std::function<bool(const droplab::Frame&)> present_;  // the window's, or empty
   int line_ = 0;
   double t_end_ = 0;
-  long long frames_ = 0, png_frames_ = 0;
+  long long frames_ = 0;
   double engine_seconds_ = 0;
-  std::string record_error_;
   double marked_time_ = 0, marked_step_ = 0;
   std::map<std::pair<int, int>, std::unique_ptr<FrameRenderer>> small_renderers_;
-  std::unique_ptr<Mp4Writer> mp4_;
-  std::unique_ptr<PngSequenceWriter> png_;
   InteractiveCore core_;
 };
 

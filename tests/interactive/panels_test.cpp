@@ -30,6 +30,9 @@ std::string Shown(double v) {
 std::map<std::string, WidgetInfo> DrawnWidgets(
     const Case& c, EngineThread& engine,
     const std::function<void(Panels&)>& between = [](Panels&) {}) {
+  // The engine's first status settled before the panels are laid out: plots that appear
+  // between the two frames would be placed at a width measured without them.
+  engine.WaitIdle();
   View view;
   Panels panels(engine, view);
   panels.ResetTo(c.path, {}, c);
