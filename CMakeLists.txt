@@ -5,6 +5,9 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The libraries are linked into the Python module (python/) as well as the programs. Without
+# semantic interposition a function stays inlinable in its own file, as in a program's code.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   # Physics tests run the paper's cases: an unoptimised build would not fit the CI budget.
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
@@ -12,7 +15,7 @@ endif()
 
 # No -march=native and no fused multiply-add contraction: results must be the same bytes on
 # every machine of this kind, not just on one thread count.
-add_compile_options(-Wall -Wextra -ffp-contract=off)
+add_compile_options(-Wall -Wextra -ffp-contract=off -fno-semantic-interposition)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
@@ -52,4 +55,9 @@ option(DROPLAB_BENCH "Build benchmarks" ON)
 if(DROPLAB_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+
+option(DROPLAB_PYTHON "Build the Python module into build/python (python/README.md)" ON)
+if(DROPLAB_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -37,24 +37,38 @@ bool FollowsSpreadingLaw(const Params& p) {
          PressingCurvature(p) == 0;
 }
 
+Meniscus MeniscusShape(double width, double th) {
+  constexpr double kPi = std::numbers::pi;
+  const double c = std::cos(th), s = std::sin(th);
+  // cos(90 degrees) is 6e-17 in binary, not 0: a level within that of flat is flat.
+  const double sign = std::abs(c) < 1e-12 ? 0.0 : (c > 0 ? 1.0 : -1.0);
+  Meniscus m;
+  if (sign != 0) {
+    m.radius = width / (2 * std::abs(c));
+    const double R = m.radius;
+    const double seg = R * R * (std::abs(kPi / 2 - th) - std::abs(c) * s);
+    m.rise = sign * seg / width;
+    m.centre = m.rise - sign * R * (1 - s);
+  }
+  return m;
+}
+
+Cap CapShape(double area, double th) {
+  Cap cap;
+  cap.radius = std::sqrt(area / (th - std::sin(th) * std::cos(th)));
+  cap.contact_length = 2 * cap.radius * std::sin(th);
+  cap.height = cap.radius * (1 - std::cos(th));
+  return cap;
+}
+
 Diagnostics ReferenceAnswers(const Params& p, int n_main) {
   constexpr double kPi = std::numbers::pi;
   Diagnostics d;
   if (p.diagnostics == DiagnosticsKind::kMeniscus) {
     const double th = p.walls[kLeft].contact_angle_deg * kPi / 180.0;
-    const double W = p.domain_max.x() - p.domain_min.x();
-    const double c = std::cos(th), s = std::sin(th);
-    // cos(90 degrees) is 6e-17 in binary, not 0: a level within that of flat is flat.
-    const double sign = std::abs(c) < 1e-12 ? 0.0 : (c > 0 ? 1.0 : -1.0);
-    double rise = 0, centre = 0;
-    if (sign != 0) {
-      const double R = W / (2 * std::abs(c));
-      const double seg = R * R * (std::abs(kPi / 2 - th) - std::abs(c) * s);
-      rise = sign * seg / W;
-      centre = rise - sign * R * (1 - s);
-    }
+    const Meniscus m = MeniscusShape(p.domain_max.x() - p.domain_min.x(), th);
     d.names = {"rise_left", "rise_right", "level_centre"};
-    d.values = {rise, rise, centre};
+    d.values = {m.rise, m.rise, m.centre};
   }
   if (p.diagnostics == DiagnosticsKind::kDrop) {
     const double deg = p.walls[p.diagnostics_wall].contact_angle_deg;
@@ -68,9 +82,9 @@ Diagnostics ReferenceAnswers(const Params& p, int n_main) {
       d.names = {"contact_length", "height"};
       d.values = {drop.contact_length, drop.height};
     } else {
-      const double R = std::sqrt(area / (th - std::sin(th) * std::cos(th)));
+      const Cap cap = CapShape(area, th);
       d.names = {"contact_length", "angle_left", "angle_right", "height"};
-      d.values = {2 * R * std::sin(th), deg, deg, R * (1 - std::cos(th))};
+      d.values = {cap.contact_length, deg, deg, cap.height};
     }
     // A drop on a wall with a hysteresis window is there to stay put (contact_hysteresis.h).
     if (p.walls[p.diagnostics_wall].HasWindow()) {

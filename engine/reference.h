@@ -15,6 +15,8 @@
 // 2 mode: period and decay_rate are those of the least damped normal mode of the viscous linear
 // theory (drop_mode.h), the period times the share of a square periodic box (README,
 // "Convergence", derives both).
+#include <limits>
+
 #include "diagnostics.h"
 
 namespace droplab {
@@ -33,6 +35,20 @@ double PressingCurvature(const Params& params);
 // Whether the drop's spreading has Blake's law of spreading_law.h to follow: the contact-line
 // force model with line friction, no window and no body force across the wall.
 bool FollowsSpreadingLaw(const Params& params);
+
+// The meniscus between walls `width` apart at contact angle th (radians, through the main
+// phase): the arc's radius (infinite: flat), the level's move at the walls and at the centre.
+struct Meniscus {
+  double radius = std::numeric_limits<double>::infinity();
+  double rise = 0, centre = 0;
+};
+Meniscus MeniscusShape(double width, double th);
+
+// The circular cap of `area` on a wall at contact angle th (radians).
+struct Cap {
+  double radius = 0, contact_length = 0, height = 0;
+};
+Cap CapShape(double area, double th);
 
 // Names and values of the answers this case has (none for a case without diagnostics).
 Diagnostics ReferenceAnswers(const Params& params, int main_phase_particles);

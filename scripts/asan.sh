@@ -26,7 +26,7 @@ cd "$(dirname "$0")/.."
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 # -O1 -g1 (line tables) halves the compile time of -O2 -g; the solver's stages, instrumented
 # like the rest, keep -O2 so that the short engine tests stay short.
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDROPLAB_BENCH=OFF \
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDROPLAB_BENCH=OFF -DDROPLAB_PYTHON=OFF \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DDROPLAB_SOLVER_FLAGS="-O2" \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" >/dev/null
 cmake --build build-asan -j"$(nproc)" --target engine_unit_tests engine_interface_tests case_tests \

@@ -13,7 +13,7 @@ targets=("$@")
 case "$seconds" in ''|*[!0-9]*) echo "fuzz.sh: SECONDS must be a whole number, got '$seconds'" >&2; exit 2 ;; esac
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DCMAKE_CXX_COMPILER=clang++ \
-  -DDROPLAB_FUZZ=ON -DDROPLAB_TESTS=OFF -DDROPLAB_BENCH=OFF >/dev/null
+  -DDROPLAB_FUZZ=ON -DDROPLAB_TESTS=OFF -DDROPLAB_BENCH=OFF -DDROPLAB_PYTHON=OFF >/dev/null
 cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]/#/fuzz_}"
 export ASAN_OPTIONS="detect_leaks=1" UBSAN_OPTIONS="print_stacktrace=1"
 # One target per core at a time: each has a core of its own for its SECONDS.

@@ -12,8 +12,10 @@ cd "$(dirname "$0")/.."
 start=$(date +%s)
 phase() { echo "test.sh: $1 ($(( $(date +%s) - start )) s so far)" >&2; }
 # What only the tests need: VTK's Python reader for the VTK files, a one-node Slurm, an X
-# server for the window (xvfb-run) and xwd to read it back.
-scripts/install-packages.sh python3-vtk9 munge slurm-wlm xvfb xauth x11-apps
+# server for the window (xvfb-run) and xwd to read it back, pytest, nbclient and
+# ipykernel for the Python module and its notebooks.
+scripts/install-packages.sh python3-vtk9 munge slurm-wlm xvfb xauth x11-apps python3-pytest \
+  python3-nbclient python3-ipykernel
 scripts/setup.sh
 phase "ThreadSanitizer"
 scripts/tsan.sh

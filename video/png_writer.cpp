@@ -1,18 +1,29 @@
 #include "png_writer.h"
 
+#include <stb_image_write.h>  // compiled into Debian's libstb: no implementation here
+
 #include <cstdio>
 #include <filesystem>
 
-#include <stb_image_write.h>  // compiled into Debian's libstb: no implementation here
-
 namespace droplab {
 
-bool WritePng(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgba) {
+bool WritePng(const std::string& path, int width, int height,
+              const std::vector<std::uint8_t>& rgba) {
   const std::string tmp = path + ".tmp";
   if (!stbi_write_png(tmp.c_str(), width, height, 4, rgba.data(), 4 * width)) return false;
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   return !ec;
+}
+
+std::string EncodePng(int width, int height, int channels, const std::uint8_t* pixels) {
+  std::string out;
+  const auto append = [](void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data), size);
+  };
+  if (!stbi_write_png_to_func(append, &out, width, height, channels, pixels, channels * width))
+    out.clear();
+  return out;
 }
 
 std::string PngFrameName(long long index) {
@@ -36,7 +47,8 @@ PngSequenceWriter::~PngSequenceWriter() {
   for (std::thread& t : threads_) t.join();
 }
 
-void PngSequenceWriter::Write(long long index, int width, int height, std::vector<std::uint8_t> rgba) {
+void PngSequenceWriter::Write(long long index, int width, int height,
+                              std::vector<std::uint8_t> rgba) {
   std::unique_lock lock(mutex_);
   space_.wait(lock, [&] { return jobs_.size() < max_queue_; });
   jobs_.push_back({index, width, height, std::move(rgba)});

@@ -12,8 +12,12 @@
 
 namespace droplab {
 
+// The PNG file's bytes of an image of 3 (RGB) or 4 (RGBA) channels, rows top to bottom; empty
+// on failure.
+std::string EncodePng(int width, int height, int channels, const std::uint8_t* pixels);
 // Writes one RGBA image (rows top to bottom) as a PNG, atomically. False on failure.
-bool WritePng(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgba);
+bool WritePng(const std::string& path, int width, int height,
+              const std::vector<std::uint8_t>& rgba);
 std::string PngFrameName(long long index);  // "frame_000042.png"
 
 class PngSequenceWriter {

@@ -82,7 +82,7 @@ const Key* FindKey(const std::string& path) {
   return nullptr;
 }
 
-std::optional<double> NumberAt(const Case& c, const std::string& dotted) {
+std::optional<KeyValue> ValueAt(const Case& c, const std::string& dotted) {
   // "events.0.peak_speed" is key "events[].peak_speed", element 0.
   std::string path;
   int element = 0;
@@ -98,9 +98,15 @@ std::optional<double> NumberAt(const Case& c, const std::string& dotted) {
     path += (path.empty() ? "" : ".") + part;
   }
   const Key* k = FindKey(path);
-  if (k == nullptr || k->type != KeyType::kNumber) return std::nullopt;
+  if (k == nullptr) return std::nullopt;
   if (!k->array().empty() && element >= ArraySize(c.params, k->array())) return std::nullopt;
-  return std::get<double>(k->get(c, element));
+  return k->get(c, element);
+}
+
+std::optional<double> NumberAt(const Case& c, const std::string& dotted) {
+  const std::optional<KeyValue> v = ValueAt(c, dotted);
+  if (!v || !std::holds_alternative<double>(*v)) return std::nullopt;
+  return std::get<double>(*v);
 }
 
 void ApplyLive(Solver& solver, const Key& key, double value) {

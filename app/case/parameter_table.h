@@ -104,6 +104,9 @@ void ApplyLive(Solver& solver, const Key& key, double value);
 // `events.0.peak_speed`: an element of an array of tables by its index); nothing for a path
 // that names no number key, or an element the case does not have.
 std::optional<double> NumberAt(const Case& c, const std::string& dotted);
+// The same for a key of any type: nothing for a path that names no key, or an element the case
+// does not have.
+std::optional<KeyValue> ValueAt(const Case& c, const std::string& dotted);
 // The table as Markdown.
 std::string CaseKeysMarkdown();
 // A value as a case file writes it: 1.5, true, "normal".

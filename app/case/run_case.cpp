@@ -167,7 +167,8 @@ void WarnUndefined(const RunSummary& summary) {
 
 }  // namespace
 
-int RunCase(const RunOptions& opt, RunSummary* summary_out, Series* series_out) {
+int RunCase(const RunOptions& opt, RunSummary* summary_out, Series* series_out,
+            std::string* error_out) {
   Prepared run;
   std::unique_ptr<SeriesWriter> writer;
   try {
@@ -176,6 +177,7 @@ int RunCase(const RunOptions& opt, RunSummary* summary_out, Series* series_out) 
                                             DiagnosticNames(run.solver->params()));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "droplab: %s\n", e.what());
+    if (error_out) *error_out = e.what();
     return kExitError;
   }
   const Solver& solver = *run.solver;
@@ -223,6 +225,7 @@ int RunCase(const RunOptions& opt, RunSummary* summary_out, Series* series_out) 
     WriteSummary(out + "/summary.json", summary);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "droplab: %s\n", e.what());
+    if (error_out) *error_out = e.what();
     return kExitError;
   }
   if (summary_out) *summary_out = summary;
@@ -230,6 +233,7 @@ int RunCase(const RunOptions& opt, RunSummary* summary_out, Series* series_out) 
   if (status == RunStatus::kBlewUp) {
     std::fprintf(stderr, "droplab: %s: the run blew up: %s\n", run.c.name.c_str(),
                  summary.message.c_str());
+    if (error_out) *error_out = summary.message;
     return ExitCode(status);
   }
   if (opt.profile) PrintProfile(summary);

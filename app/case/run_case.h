@@ -20,8 +20,9 @@ struct RunOptions {
 };
 
 // Exit codes: 0 done, 1 bad input (nothing written), 3 the run blew up, 130 interrupted.
-// What summary.json and series.csv hold is also handed back where the pointers are given.
+// What summary.json and series.csv hold is also handed back where the pointers are given, and
+// the message of a refusal, a failed write or a blow-up (printed as well) in `error_out`.
 int RunCase(const RunOptions& options, RunSummary* summary_out = nullptr,
-            Series* series_out = nullptr);
+            Series* series_out = nullptr, std::string* error_out = nullptr);
 
 }  // namespace droplab

@@ -52,11 +52,13 @@ int ExitCode(RunStatus s) {
 
 InterruptGuard::InterruptGuard() {
   g_interrupts = 0;
-  std::signal(SIGINT, OnInterrupt);
+  previous_ = std::signal(SIGINT, OnInterrupt);
 }
 
 InterruptGuard::~InterruptGuard() {
-  std::signal(SIGINT, SIG_DFL);
+  // The handler before: the default in a program, Python's in the module (which turns Ctrl-C
+  // into KeyboardInterrupt).
+  std::signal(SIGINT, previous_ == SIG_ERR ? SIG_DFL : previous_);
   g_interrupts = 0;  // a Ctrl-C is an answer to the run it stopped, not to the next one
 }
 

@@ -33,6 +33,9 @@ class InterruptGuard {
   InterruptGuard(const InterruptGuard&) = delete;
   InterruptGuard& operator=(const InterruptGuard&) = delete;
   static bool Interrupted();  // since this guard was made; false when none is alive
+
+ private:
+  void (*previous_)(int) = nullptr;  // the handler it replaced, put back when it goes
 };
 
 // A one-line progress report on stderr, rewritten at most once a second: simulated time, share

@@ -11,7 +11,7 @@
 #include "app/case/case_file.h"
 #include "app/case/input_error.h"
 #include "app/case/run_driver.h"
-#include "app/interactive/caption.h"
+#include "app/interactive/record_view.h"
 #include "app/interactive/snapshot_queue.h"
 #include "engine/snapshot.h"
 #include "engine/solver.h"
@@ -32,41 +32,6 @@ void CheckWritableFolder(const std::string& dir, const std::string& what) {
   std::filesystem::remove(probe, ec);
 }
 
-template <typename Names>
-std::string List(const Names& names) {
-  std::string list;
-  for (const char* n : names) list += std::string(list.empty() ? "" : ", ") + n;
-  return list;
-}
-
-View ParseView(const RecordOptions& o, const Case& c) {
-  View view;
-  if (!ParseColourMode(o.mode, view.mode))
-    throw InputError("--mode: unknown mode '" + o.mode + "'; expected one of " +
-                     List(kColourModeNames));
-  if (!ParseRenderStyle(o.style, view.style))
-    throw InputError("--style: unknown style '" + o.style + "'; expected one of " +
-                     List(kRenderStyleNames));
-  std::string bad;
-  if (!ParseOverlays(o.overlays, view.overlays, bad))
-    throw InputError("--overlay: unknown overlay '" + bad +
-                     "'; expected a comma-separated list of " + List(kOverlayNames));
-  view.width = o.width;
-  view.height = o.height;
-  view.case_name = c.name;
-  SetCaption(view, c.params);
-  return view;
-}
-
-void CheckZoom(const WorldRect& z, const Solver& solver) {
-  const WorldRect d = DomainWithWalls(TakeSnapshot(solver));
-  if (!(z.x1 > z.x0 && z.y1 > z.y0) || z.x0 < d.x0 || z.y0 < d.y0 || z.x1 > d.x1 || z.y1 > d.y1)
-    throw InputError("--zoom: the rectangle must lie inside the domain and its walls, [" +
-                     std::to_string(d.x0) + ", " + std::to_string(d.x1) + "] x [" +
-                     std::to_string(d.y0) + ", " + std::to_string(d.y1) +
-                     "] m, with X0 < X1, Y0 < Y1");
-}
-
 // A recording set up: every part of it exists, so nothing can be refused once it starts.
 struct Recording {
   Case c;
@@ -81,7 +46,7 @@ Recording Prepare(RecordOptions& o) {
   Recording r;
   r.c = LoadCase(o.case_path, o.overrides);
   if (o.threads > 0) omp_set_num_threads(o.threads);
-  r.view = ParseView(o, r.c);
+  r.view = RecordView(Look{o.mode, o.style, o.overlays, o.width, o.height}, r.c);
   if (o.frame_dt == 0) o.frame_dt = r.c.run.output_interval;
   if (o.png_dir.empty() && o.mp4_path.empty())
     o.mp4_path = "out/" + r.c.name + "/" + r.c.name + ".mp4";
