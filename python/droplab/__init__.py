@@ -113,6 +113,9 @@ class Frame:
     def __array__(self, dtype=None):
         return self.pixels if dtype is None else self.pixels.astype(dtype)
 
+    def __getitem__(self, index):
+        return self.pixels[index]
+
     def png(self):
         """The PNG file's bytes."""
         return _droplab._png(self.pixels)
