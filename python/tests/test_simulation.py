@@ -122,8 +122,8 @@ def test_a_thousand_simulations_made_and_dropped_keep_the_memory(short_case):
         with open("/proc/self/statm") as f:
             return int(f.read().split()[1]) * resource.getpagesize() // 1024
 
-    for _ in range(20):  # the allocator's pools and the module's first use
-        droplab.Simulation(small, threads=1)
+    for _ in range(20):  # the allocator's pools, NumPy's import and the module's first use
+        droplab.Simulation(small, threads=1).particles()
     before = resident_kb()
     for _ in range(1000):
         sim = droplab.Simulation(small, threads=1)
