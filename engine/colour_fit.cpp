@@ -18,7 +18,7 @@ struct Near {
 };
 
 // The fit to `near`, in ascending particle order.
-std::optional<ColourFit> FitNear(const State& s, const CubicSpline2D& kernel, double h,
+std::optional<ColourFit> FitNear(const State& s, const Kernel2D& kernel, double h,
                                  const std::vector<Near>& near) {
   if (near.empty()) return std::nullopt;
   if (std::all_of(near.begin(), near.end(), [&](const Near& n) { return s.cbar[n.j] == 0; }))
@@ -47,8 +47,8 @@ std::optional<ColourFit> FitNear(const State& s, const CubicSpline2D& kernel, do
 
 }  // namespace
 
-std::optional<ColourFit> FitColour(const State& s, const CellGrid& grid,
-                                   const CubicSpline2D& kernel, double h, const Vec2& p,
+std::optional<ColourFit> FitColour(const State& s, const CellGrid& grid, const Kernel2D& kernel,
+                                   double h, const Vec2& p,
                                    const std::vector<std::uint8_t>* nonzero_cells) {
   if (nonzero_cells && !grid.AnyMarkedNear(*nonzero_cells, p)) {
     if (!grid.AnyNear(s.pos, p, [&](int j) { return !s.is_wall(j); })) return std::nullopt;
@@ -67,7 +67,7 @@ std::optional<ColourFit> FitColour(const State& s, const CellGrid& grid,
 }
 
 std::optional<ColourFit> FitColourAmong(const State& s, const CellGrid& grid,
-                                        const CubicSpline2D& kernel, double h, const Vec2& p,
+                                        const Kernel2D& kernel, double h, const Vec2& p,
                                         const int* candidates, int count,
                                         const std::vector<std::uint8_t>* nonzero_cells) {
   const double support2 = grid.support() * grid.support();

@@ -28,14 +28,14 @@ struct ColourFit {
 // would return exactly value 0 and gradient 0, and that is returned without it. Optional:
 // `nonzero_cells`, grid.MarkCells of the fluid particles with cbar != 0, with which that case
 // is known from the cells alone (the wall colour rule asks it of most walls every step).
-std::optional<ColourFit> FitColour(const State& state, const CellGrid& grid,
-                                   const CubicSpline2D& kernel, double h, const Vec2& p,
+std::optional<ColourFit> FitColour(const State& state, const CellGrid& grid, const Kernel2D& kernel,
+                                   double h, const Vec2& p,
                                    const std::vector<std::uint8_t>* nonzero_cells = nullptr);
 // The same fit, with the fluid particles to consider given: `candidates`, ascending, must hold
 // every fluid particle within the support of p (those farther are passed over), as a list kept
 // between steps does (wall_adhesion.h). The result is FitColour's to the bit.
 std::optional<ColourFit> FitColourAmong(const State& state, const CellGrid& grid,
-                                        const CubicSpline2D& kernel, double h, const Vec2& p,
+                                        const Kernel2D& kernel, double h, const Vec2& p,
                                         const int* candidates, int count,
                                         const std::vector<std::uint8_t>* nonzero_cells = nullptr);
 

@@ -22,8 +22,8 @@ struct Member {
 };
 
 // The fluid particles that carry line `line` (step 4 of the header), weights summed to 1.
-std::vector<Member> LineMembers(const Params& p, const CubicSpline2D& kernel,
-                                const ContactLine& line, const State& s) {
+std::vector<Member> LineMembers(const Params& p, const Kernel2D& kernel, const ContactLine& line,
+                                const State& s) {
   const WallFrame f = FrameOf(p, line.side);
   const int a = f.along();
   const double h = p.h(), reach = kernel.support();
@@ -91,7 +91,7 @@ std::vector<ContactLine> FindForcedContactLines(const Params& p, const std::vect
   return lines;
 }
 
-void ApplyContactLineForce(const Params& p, const CubicSpline2D& kernel, double dt,
+void ApplyContactLineForce(const Params& p, const Kernel2D& kernel, double dt,
                            std::vector<ContactLine>& lines, State& s) {
   const double zeta = p.line_friction;
   // Every line's pull from the surface force alone, before any line's force is added to it.

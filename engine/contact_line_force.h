@@ -54,7 +54,7 @@ std::vector<ContactLine> FindForcedContactLines(const Params& params,
 // Steps 2 to 4: adds the wall's force on each line to accel (and accel_surface) of its
 // particles, after every other force of the step; records each line's speed and force. `dt` is
 // the step being taken (0 for the evaluation before the first).
-void ApplyContactLineForce(const Params& params, const CubicSpline2D& kernel, double dt,
+void ApplyContactLineForce(const Params& params, const Kernel2D& kernel, double dt,
                            std::vector<ContactLine>& lines, State& state);
 
 }  // namespace droplab

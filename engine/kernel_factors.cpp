@@ -1,10 +1,10 @@
-// KernelWAndGradFactors (kernel.h) on each instruction set: the baseline x86-64 path two pairs to
-// an SSE2 instruction, the AVX2 path four. Written with intrinsics rather than left to the
-// compiler: Eigen's arrays chose between the kernel's pieces a lane at a time (three times
-// slower than SSE2 intrinsics on the same operations), and a target attribute does not reach
-// Eigen's packet choice, which is fixed when the header is compiled. Each lane repeats
-// KernelWAndGradFactor's operations in its order, constants grouped as it groups them, so every
-// path gives its bytes (tests/engine/kernel_test.cpp).
+// KernelWAndGradFactors and WendlandWAndGradFactors (kernel.h) on each instruction set: the
+// baseline x86-64 path two pairs to an SSE2 instruction, the AVX2 path four. Written with
+// intrinsics rather than left to the compiler: Eigen's arrays chose between the kernel's pieces a
+// lane at a time (three times slower than SSE2 intrinsics on the same operations), and a target
+// attribute does not reach Eigen's packet choice, which is fixed when the header is compiled. Each
+// lane repeats KernelWAndGradFactor's operations in its order, constants grouped as it groups them,
+// so every path gives its bytes (tests/engine/kernel_test.cpp).
 #include <cmath>
 
 #include "kernel.h"
@@ -76,9 +76,58 @@ __attribute__((target("avx2"))) void Avx2(double inv_h, double norm, int n, cons
   }
   Sse2(inv_h, norm, n - k, r2 + k, w + k, f + k);
 }
+
+// Wendland C2: one piece, no division.
+void WendlandSse2(double inv_h, double norm, int n, const double* r2, double* w, double* f) {
+  const __m128d one = _mm_set1_pd(1.0), two = _mm_set1_pd(2.0), half = _mm_set1_pd(0.5);
+  const __m128d vinv_h = _mm_set1_pd(inv_h), vnorm = _mm_set1_pd(norm);
+  const __m128d gf = _mm_set1_pd(-5.0 * norm * inv_h * inv_h);
+  int k = 0;
+  for (; k + 2 <= n; k += 2) {
+    const __m128d q = _mm_mul_pd(_mm_sqrt_pd(_mm_loadu_pd(r2 + k)), vinv_h);
+    const __m128d t = _mm_sub_pd(one, _mm_mul_pd(half, q));
+    const __m128d t3 = _mm_mul_pd(_mm_mul_pd(t, t), t);
+    const __m128d wk =
+        _mm_mul_pd(_mm_mul_pd(vnorm, _mm_mul_pd(t3, t)), _mm_add_pd(_mm_mul_pd(two, q), one));
+    const __m128d inside = _mm_cmplt_pd(q, two);
+    _mm_storeu_pd(f + k, _mm_and_pd(_mm_mul_pd(gf, t3), inside));
+    _mm_storeu_pd(w + k, _mm_and_pd(wk, inside));
+  }
+  for (; k < n; ++k) WendlandWAndGradFactor(inv_h, norm, std::sqrt(r2[k]), w[k], f[k]);
+}
+
+__attribute__((target("avx2"))) void WendlandAvx2(double inv_h, double norm, int n,
+                                                  const double* r2, double* w, double* f) {
+  const __m256d one = _mm256_set1_pd(1.0), two = _mm256_set1_pd(2.0);
+  const __m256d half = _mm256_set1_pd(0.5), vinv_h = _mm256_set1_pd(inv_h);
+  const __m256d vnorm = _mm256_set1_pd(norm);
+  const __m256d gf = _mm256_set1_pd(-5.0 * norm * inv_h * inv_h);
+  int k = 0;
+  for (; k + 4 <= n; k += 4) {
+    const __m256d q = _mm256_mul_pd(_mm256_sqrt_pd(_mm256_loadu_pd(r2 + k)), vinv_h);
+    const __m256d t = _mm256_sub_pd(one, _mm256_mul_pd(half, q));
+    const __m256d t3 = _mm256_mul_pd(_mm256_mul_pd(t, t), t);
+    const __m256d wk = _mm256_mul_pd(_mm256_mul_pd(vnorm, _mm256_mul_pd(t3, t)),
+                                     _mm256_add_pd(_mm256_mul_pd(two, q), one));
+    const __m256d inside = _mm256_cmp_pd(q, two, _CMP_LT_OQ);
+    _mm256_storeu_pd(f + k, _mm256_and_pd(_mm256_mul_pd(gf, t3), inside));
+    _mm256_storeu_pd(w + k, _mm256_and_pd(wk, inside));
+  }
+  WendlandSse2(inv_h, norm, n - k, r2 + k, w + k, f + k);
+}
 #endif
 
 }  // namespace
+
+void WendlandWAndGradFactors(double inv_h, double norm, int n, const double* r2, double* w,
+                             double* f) {
+#if defined(__x86_64__)
+  if (ActiveSimdPath() == SimdPath::kAvx2) return WendlandAvx2(inv_h, norm, n, r2, w, f);
+  WendlandSse2(inv_h, norm, n, r2, w, f);
+#else
+  for (int k = 0; k < n; ++k) WendlandWAndGradFactor(inv_h, norm, std::sqrt(r2[k]), w[k], f[k]);
+#endif
+}
 
 void KernelWAndGradFactors(double inv_h, double norm, int n, const double* r2, double* w,
                            double* f) {

@@ -40,7 +40,7 @@ void EquationOfState(const Params& p, Kinematics& kin) {
   }
 }
 
-double ArtificialStressGradientShare(const CubicSpline2D& kernel, double dx) {
+double ArtificialStressGradientShare(const Kernel2D& kernel, double dx) {
   const double inv_w_dx = 1.0 / kernel.W(dx);
   const int reach = static_cast<int>(std::ceil(kernel.support() / dx));
   double all = 0, weighted = 0;
@@ -57,7 +57,7 @@ double ArtificialStressGradientShare(const CubicSpline2D& kernel, double dx) {
   return weighted / all;
 }
 
-void Momentum(const Params& p, const CubicSpline2D& kernel, const PairList& pairs, double damping,
+void Momentum(const Params& p, const Kernel2D& kernel, const PairList& pairs, double damping,
               double beta, double time, const Kinematics& kin, Forces& out,
               std::vector<MomentumSide>& sides) {
   const double inv_w_dx = 1.0 / kernel.W(p.dx);

@@ -53,7 +53,7 @@ void Continuity(const PairList& pairs, const std::vector<Vec2>& vel, Kinematics&
 // pressure and volume from rho.
 void EquationOfState(const Params& params, Kinematics& kin);
 // beta above, for the kernel and the lattice spacing dx.
-double ArtificialStressGradientShare(const CubicSpline2D& kernel, double dx);
+double ArtificialStressGradientShare(const Kernel2D& kernel, double dx);
 // What particle j brings to the momentum sum of a fluid particle of phase q: for a wall, the
 // density and mass of q's rest density and q's viscosity. Worked out once per particle and phase,
 // not once per pair.
@@ -64,8 +64,8 @@ struct MomentumSide {
 // accel from the kinematics and accel_surface, at `time` (the body force's ramp). `damping` is
 // the drag rate in force now (0 when off); `beta` the share subtracted from f^4
 // (ArtificialStressGradientShare, or 0 for the paper's form); `sides` is scratch.
-void Momentum(const Params& params, const CubicSpline2D& kernel, const PairList& pairs,
-              double damping, double beta, double time, const Kinematics& kin, Forces& out,
+void Momentum(const Params& params, const Kernel2D& kernel, const PairList& pairs, double damping,
+              double beta, double time, const Kinematics& kin, Forces& out,
               std::vector<MomentumSide>& sides);
 
 }  // namespace droplab

@@ -131,7 +131,7 @@ void NeighbourList::Rebuild(const State& s) {
   ++rebuilds_;
 }
 
-void NeighbourList::BuildWallTails(const State& s, const CubicSpline2D& kernel) {
+void NeighbourList::BuildWallTails(const State& s, const Kernel2D& kernel) {
   const int nf = s.n_fluid, nw = s.n_wall();
   const double support2 = support_ * support_;
   wall_cand_begin_.resize(nw);
@@ -170,7 +170,7 @@ void NeighbourList::BuildWallTails(const State& s, const CubicSpline2D& kernel) 
 // Raw pointers, so that the compiler need not reload the vectors' data after every store, and no
 // periodic test where no axis is periodic.
 template <bool kPeriodic>
-void NeighbourList::BuildPairs(const State& s, const CubicSpline2D& kernel, PairList& pairs) const {
+void NeighbourList::BuildPairs(const State& s, const Kernel2D& kernel, PairList& pairs) const {
   const int n = s.size();
   const double support2 = support_ * support_;
   const Vec2* pos = s.pos.data();
@@ -216,7 +216,7 @@ void NeighbourList::BuildPairs(const State& s, const CubicSpline2D& kernel, Pair
   }
 }
 
-bool NeighbourList::Update(const State& s, const CubicSpline2D& kernel, PairList& pairs) {
+bool NeighbourList::Update(const State& s, const Kernel2D& kernel, PairList& pairs) {
   bool stale = built_at_.size() != s.pos.size();
   if (!stale) {
     const double limit2 = 0.25 * skin_ * skin_;

@@ -257,16 +257,16 @@ class NeighbourList {
   NeighbourList(const Params& params, double support);
 
   // Rebuilds the candidates if needed, then the pairs; returns whether it rebuilt.
-  bool Update(const State& state, const CubicSpline2D& kernel, PairList& pairs);
+  bool Update(const State& state, const Kernel2D& kernel, PairList& pairs);
   const CellGrid& grid() const { return grid_; }
   double skin() const { return skin_; }
   long long rebuilds() const { return rebuilds_; }
 
  private:
   void Rebuild(const State& state);
-  void BuildWallTails(const State& state, const CubicSpline2D& kernel);
+  void BuildWallTails(const State& state, const Kernel2D& kernel);
   template <bool kPeriodic>
-  void BuildPairs(const State& state, const CubicSpline2D& kernel, PairList& pairs) const;
+  void BuildPairs(const State& state, const Kernel2D& kernel, PairList& pairs) const;
 
   CellGrid grid_;
   double support_, skin_;

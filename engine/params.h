@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "kernel.h"
 #include "vec.h"
 
 namespace droplab {
@@ -120,6 +121,7 @@ struct Params {
 
   double dx = 0;  // initial lattice spacing, m
   double h_over_dx = 1.5;
+  KernelKind kernel = KernelKind::kCubicSpline;  // of support 2h (kernel.h)
 
   double sound_speed = 0;  // c0, m/s; the loader derives it when the case leaves it out
   // Pa, added to the Tait pressure. A constant does not change the pressure gradient of the

@@ -62,7 +62,7 @@ Solver::Solver(Params params) : Solver(params, BuildInitialState(params)) {}
 
 Solver::Solver(Params params, State initial, bool resume)
     : params_(std::move(params)),
-      kernel_(params_.h()),
+      kernel_(params_.h(), params_.kernel),
       stress_offset_(params_.artificial_stress_gradient_free
                          ? ArtificialStressGradientShare(kernel_, params_.dx)
                          : 0.0),

@@ -67,7 +67,7 @@ class Solver {
   const State& state() const { return state_; }
   const CellGrid& grid() const { return neighbours_.grid(); }
   const NeighbourList& neighbours() const { return neighbours_; }
-  const CubicSpline2D& kernel() const { return kernel_; }
+  const Kernel2D& kernel() const { return kernel_; }
   const Profile& profile() const { return profile_; }
   StepLimits limits() const { return limits_; }
   double last_dt() const { return last_dt_; }
@@ -106,7 +106,7 @@ class Solver {
   std::optional<std::string> Check() const;
 
   Params params_;
-  CubicSpline2D kernel_;
+  Kernel2D kernel_;
   double stress_offset_;  // beta of momentum.h, fixed by the kernel and dx: summed once
   NeighbourList neighbours_;
   State state_;

@@ -4,7 +4,7 @@
 
 namespace droplab {
 
-void SmoothColour(const CubicSpline2D& kernel, const PairList& pairs, const Kinematics& kin,
+void SmoothColour(const Kernel2D& kernel, const PairList& pairs, const Kinematics& kin,
                   InterfaceFields& itf) {
   const int n = kin.size();
   const double w0 = kernel.W(0.0);

@@ -32,7 +32,7 @@ namespace droplab {
 
 // Each stage reads the groups it takes as const and writes the ones it takes as not (state.h).
 // cbar from colour.
-void SmoothColour(const CubicSpline2D& kernel, const PairList& pairs, const Kinematics& kin,
+void SmoothColour(const Kernel2D& kernel, const PairList& pairs, const Kinematics& kin,
                   InterfaceFields& itf);
 // Fluid particles, and wall particles too where Params::curvature_from_walls (the others keep
 // a zero, unreliable normal).

@@ -77,7 +77,7 @@ void BuildReadings(const Params& p, const State& s, const NeighbourList& neighbo
 
 }  // namespace
 
-void AssignWallColour(const Params& p, const CubicSpline2D& kernel, const NeighbourList& neighbours,
+void AssignWallColour(const Params& p, const Kernel2D& kernel, const NeighbourList& neighbours,
                       const State& s, std::vector<double>& colour, WallReadings& readings) {
   const CellGrid& grid = neighbours.grid();
   const int nw = s.n_wall();

@@ -52,9 +52,8 @@ struct WallReadings {
 // The wall particles' entries of `colour` (the state's), from `lagged`: the state with the
 // fluid's colour and the previous evaluation's cbar, since this evaluation's cbar needs the
 // walls' colour first (the solver's constructor evaluates twice so that the first step has one).
-void AssignWallColour(const Params& params, const CubicSpline2D& kernel,
-                      const NeighbourList& neighbours, const State& lagged,
-                      std::vector<double>& colour, WallReadings& readings);
+void AssignWallColour(const Params& params, const Kernel2D& kernel, const NeighbourList& neighbours,
+                      const State& lagged, std::vector<double>& colour, WallReadings& readings);
 
 // Turns the normal n to the contact angle; returns n unchanged where n is parallel to nhat_w
 // (no in-wall direction to turn towards) or zero.

@@ -30,7 +30,7 @@ class FieldSampler {
   template <class F>
   void ForNear(const Vec2& p, F&& f) const;
   const Snapshot& snap_;
-  CubicSpline2D kernel_;
+  Kernel2D kernel_;
   Vec2 origin_;
   double cell_;
   int nx_, ny_;

@@ -535,6 +535,11 @@ void ParticleKeys(std::vector<Key>& k) {
                  {"Spacing", 2.0f, 20.0f, 1e6, "%.2f um"}));
   add(NumberKey("particles.h_over_dx", "", N::kOptional, Closed(1, 3), "smoothing length over dx",
                 [](Case& c, int) -> double& { return c.params.h_over_dx; }));
+  add(ChoiceKey<KernelKind>(
+      "particles.kernel", N::kOptional, {"cubic_spline", "wendland_c2"},
+      "the SPH kernel, of support 2h: \"cubic_spline\" (the paper's) or \"wendland_c2\", "
+      "which does not let particles pair up (engine/kernel.h; README, Contact lines)",
+      [](Case& c, int) -> KernelKind& { return c.params.kernel; }));
 }
 
 // What is measured.

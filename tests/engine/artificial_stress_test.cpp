@@ -44,7 +44,7 @@ double PressureForceRatio(double eps, bool gradient_free) {
 
 TEST(ArtificialStress, LatticeShareOfTheWeight) {
   // sum f^4 x . grad W / sum x . grad W over the square lattice at h = 1.5 dx.
-  const CubicSpline2D kernel(1.5e-6);
+  const Kernel2D kernel(1.5e-6);
   EXPECT_NEAR(ArtificialStressGradientShare(kernel, 1e-6), 0.2927, 5e-5);
 }
 

@@ -67,7 +67,7 @@ TEST(ContactLineForce, ClosedWindowGivesTheUnbalancedYoungForce) {
     Line l = MakeLine(theta_s, theta_d);
     const State before = l.s;
     std::vector<ContactLine> lines = {l.line};
-    ApplyContactLineForce(l.p, CubicSpline2D(l.p.h()), 1e-7, lines, l.s);
+    ApplyContactLineForce(l.p, Kernel2D(l.p.h()), 1e-7, lines, l.s);
     const double young = l.p.sigma * (std::cos(theta_s * kDeg) - std::cos(theta_d * kDeg));
     EXPECT_NEAR(AddedForce(l, before), young, 1e-12 * l.p.sigma);
     EXPECT_NEAR(lines[0].force, young, 1e-12 * l.p.sigma);
@@ -84,7 +84,7 @@ TEST(ContactLineForce, LineFrictionIsTakenAtTheStepsEndSpeed) {
     const State before = l.s;
     std::vector<ContactLine> lines = {l.line};
     const double dt = 1e-7;
-    ApplyContactLineForce(l.p, CubicSpline2D(l.p.h()), dt, lines, l.s);
+    ApplyContactLineForce(l.p, Kernel2D(l.p.h()), dt, lines, l.s);
     EXPECT_NEAR(lines[0].speed, 0.1, 1e-12);
     double end = 0;  // the weighted end speed, as the force law defines the line's
     const double f = AddedForce(l, before);
@@ -93,7 +93,7 @@ TEST(ContactLineForce, LineFrictionIsTakenAtTheStepsEndSpeed) {
     double total = 0;
     for (int i = 0; i < 6; ++i) {
       const double d = l.s.pos[i].y();
-      w[i] = l.s.volume[i] * l.s.normal[i].norm() * CubicSpline2D(l.p.h()).W(d);
+      w[i] = l.s.volume[i] * l.s.normal[i].norm() * Kernel2D(l.p.h()).W(d);
       total += w[i];
     }
     for (int i = 0; i < 6; ++i) {
@@ -124,7 +124,7 @@ TEST(ContactLineForce, TheLineSpeedIsTheSpeedOfItsContactPoint) {
       l.s.vel[i] = velocity;
     }
     std::vector<ContactLine> lines = {l.line};
-    ApplyContactLineForce(l.p, CubicSpline2D(l.p.h()), 1e-7, lines, l.s);
+    ApplyContactLineForce(l.p, Kernel2D(l.p.h()), 1e-7, lines, l.s);
     EXPECT_NEAR(lines[0].speed, expected, 1e-12) << velocity.transpose();
   }
 }
@@ -146,7 +146,7 @@ TEST(ContactLineForce, TheWindowHoldsUpToItsCapAndGivesTheCapBeyond) {
   {
     Line l = with_load(0.5 * -cap_advancing);
     std::vector<ContactLine> lines = {l.line};
-    ApplyContactLineForce(l.p, CubicSpline2D(l.p.h()), dt, lines, l.s);
+    ApplyContactLineForce(l.p, Kernel2D(l.p.h()), dt, lines, l.s);
     for (int i = 0; i < 6; ++i) EXPECT_NEAR(l.s.accel[i].x(), 0, 1e-9) << i;
     EXPECT_NEAR(lines[0].force, 0.5 * cap_advancing, 1e-12);
   }
@@ -154,7 +154,7 @@ TEST(ContactLineForce, TheWindowHoldsUpToItsCapAndGivesTheCapBeyond) {
     Line l = with_load(2 * -cap_advancing);
     const State before = l.s;
     std::vector<ContactLine> lines = {l.line};
-    ApplyContactLineForce(l.p, CubicSpline2D(l.p.h()), dt, lines, l.s);
+    ApplyContactLineForce(l.p, Kernel2D(l.p.h()), dt, lines, l.s);
     EXPECT_NEAR(AddedForce(l, before), cap_advancing, 1e-12);
     double net = 0;
     for (int i = 0; i < 6; ++i) net += l.s.mass[i] * l.s.accel[i].x();

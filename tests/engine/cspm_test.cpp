@@ -1,9 +1,10 @@
 // CSPM gives the exact gradient of a linear field on a truncated, irregular neighbourhood.
+#include "engine/cspm.h"
+
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "engine/cspm.h"
 #include "engine/kernel.h"
 
 namespace droplab {
@@ -11,7 +12,7 @@ namespace {
 
 TEST(Cspm, ExactForLinearFieldOnTruncatedIrregularNeighbourhood) {
   const double dx = 1.0;
-  const CubicSpline2D k(1.5 * dx);
+  const Kernel2D k(1.5 * dx);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> jitter(-0.3 * dx, 0.3 * dx);
   const Vec2 g_true(2.5, -1.25);

@@ -1,4 +1,5 @@
-// The cubic spline on a square lattice: partition of unity, first moments, and dW/dr.
+// Both kernels (engine/kernel.h): normalised, their lattice sums, dW/dr, and the same bits on
+// every instruction set.
 #include "engine/kernel.h"
 
 #include <gtest/gtest.h>
@@ -23,9 +24,11 @@ void ForLattice(double h, F&& f) {
     for (int i = -reach; i <= reach; ++i) f(Eigen::Vector2d(i * kDx, j * kDx));
 }
 
-TEST(Kernel, IntegratesToOne) {
+class Kernels : public ::testing::TestWithParam<KernelKind> {};
+
+TEST_P(Kernels, IntegratesToOne) {
   // Midpoint quadrature on a fine grid: the error is O(step^2).
-  const CubicSpline2D k(1.0);
+  const Kernel2D k(1.0, GetParam());
   const double step = 0.01;
   double sum = 0;
   for (double y = -2 + step / 2; y < 2; y += step)
@@ -33,10 +36,10 @@ TEST(Kernel, IntegratesToOne) {
   EXPECT_NEAR(sum, 1.0, 1e-4);
 }
 
-TEST(Kernel, LatticeSumsAreUnityAndIdentity) {
+TEST_P(Kernels, LatticeSumsAreUnityAndIdentity) {
   // At h = 1.5 dx, sum V W = 1 and sum V (x_j - x_i) (grad W)^T = I within about 1 % on a lattice
-  // (the cubic spline is not exactly normalised on a discrete lattice).
-  const CubicSpline2D k(1.5 * kDx);
+  // (neither kernel is exactly normalised on a discrete lattice).
+  const Kernel2D k(1.5 * kDx, GetParam());
   double sum_w = 0;
   Eigen::Matrix2d m = Eigen::Matrix2d::Zero();
   ForLattice(k.h(), [&](const Eigen::Vector2d& xj) {
@@ -54,8 +57,8 @@ TEST(Kernel, LatticeSumsAreUnityAndIdentity) {
   EXPECT_NEAR(m(0, 1), 0.0, 1e-12);
 }
 
-TEST(Kernel, DerivativeMatchesFiniteDifference) {
-  const CubicSpline2D k(0.7);
+TEST_P(Kernels, DerivativeMatchesFiniteDifference) {
+  const Kernel2D k(0.7, GetParam());
   for (double r = 0.05; r < 1.4; r += 0.05) {
     const double e = 1e-6;
     const double fd = (k.W(r + e) - k.W(r - e)) / (2 * e);
@@ -71,11 +74,11 @@ TEST(Kernel, DerivativeMatchesFiniteDifference) {
   EXPECT_EQ(k.dWdr(1.4), 0.0);
 }
 
-TEST(Kernel, EveryInstructionSetGivesTheSameBits) {
+TEST_P(Kernels, EveryInstructionSetGivesTheSameBits) {
   // The pair loop evaluates the kernel several pairs at a time (WAndGradFactors), on the widest
   // instruction set the CPU has (simd.h); the results must be those of WAndGradFactor exactly,
   // or runs would change with the number of candidates per particle and from machine to machine.
-  const CubicSpline2D k(0.7);
+  const Kernel2D k(0.7, GetParam());
   std::vector<double> r2;
   for (double r = 0; r < 1.4; r += 0.0137) r2.push_back(r * r);
   // The edges: r = h and r = 2h, and squared distances whose root rounds to 2h.
@@ -105,6 +108,23 @@ TEST(Kernel, EveryInstructionSetGivesTheSameBits) {
     }
   }
   SetSimdPath(was);
+}
+
+INSTANTIATE_TEST_SUITE_P(Both, Kernels,
+                         ::testing::Values(KernelKind::kCubicSpline, KernelKind::kWendlandC2),
+                         [](const ::testing::TestParamInfo<KernelKind>& p) {
+                           return p.param == KernelKind::kWendlandC2 ? "wendland_c2"
+                                                                     : "cubic_spline";
+                         });
+
+TEST(Kernel, WendlandIsTheC2Form) {
+  // W(0) = 7 / (4 pi h^2), and at q = 1: 7 / (4 pi h^2) (1/2)^4 3.
+  const double h = 0.7, s = 7.0 / (4.0 * std::acos(-1.0) * h * h);
+  const Kernel2D k(h, KernelKind::kWendlandC2);
+  EXPECT_DOUBLE_EQ(k.W(0), s);
+  EXPECT_DOUBLE_EQ(k.W(h), s * 3.0 / 16.0);
+  EXPECT_EQ(k.W(2 * h), 0.0);
+  EXPECT_DOUBLE_EQ(k.dWdr(h), -5.0 * s / h / 8.0);
 }
 
 }  // namespace

@@ -25,7 +25,7 @@ std::set<std::pair<int, int>> BruteForce(const State& s, const CellGrid& g, doub
 // Moves the fluid particles up to 0.1 dx, `rounds` times, checking the pairs after each.
 void CheckAgainstBruteForce(const Params& p, int rounds) {
   State s = BuildInitialState(p);
-  const CubicSpline2D k(p.h());
+  const Kernel2D k(p.h());
   NeighbourList list(p, k.support());
   PairList pairs;
   std::mt19937 rng(3);

@@ -27,7 +27,7 @@ Pushes PushOn(F moved) {
   Pushes r{BuildInitialState(p), {}, kPt / (test::kWaterRho * p.h())};
   EquationOfState(p, r.state);
   moved(r.state);
-  const CubicSpline2D kernel(p.h());
+  const Kernel2D kernel(p.h());
   NeighbourList list(p, kernel.support());
   PairList pairs;
   list.Update(r.state, kernel, pairs);

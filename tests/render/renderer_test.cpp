@@ -105,7 +105,7 @@ TEST(Renderer, InterfaceOfADiscIsAClosedLineAtItsRadius) {
   const Vec2 c(20, 10);
   const double R = 7;
   for (int i = 0; i < s.n_fluid; ++i) s.phase[i] = (s.pos[i] - c).norm() < R ? 1 : 0;
-  const CubicSpline2D k(s.h);
+  const Kernel2D k(s.h);
   for (int i = 0; i < s.n_fluid; ++i) {
     double sum = 0;
     for (int j = 0; j < s.n_fluid; ++j)
@@ -173,7 +173,7 @@ TEST(Renderer, InterfaceSampledNearItGivesTheSegmentsOfSamplingEverywhere) {
   // Two discs (one touching the lattice's edge) with the colour just at 0.5 in places, a
   // rectangle larger than the fluid, and then a colour that is not a number.
   Snapshot s = Lattice();
-  const CubicSpline2D k(s.h);
+  const Kernel2D k(s.h);
   for (int i = 0; i < s.n_fluid; ++i)
     s.phase[i] = (s.pos[i] - Vec2(12, 9)).norm() < 6 || (s.pos[i] - Vec2(34, 16)).norm() < 5;
   for (int i = 0; i < s.n_fluid; ++i) {
