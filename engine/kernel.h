@@ -70,9 +70,9 @@ class Kernel2D {
   double W(double r) const {
     const double q = r * inv_h_;
     if (kind_ == KernelKind::kWendlandC2) {
-      if (q >= 2.0) return 0.0;
-      const double t = 1.0 - 0.5 * q;
-      return norm_ * (t * t * t * t) * (2.0 * q + 1.0);
+      double w, f;
+      WendlandWAndGradFactor(inv_h_, norm_, r, w, f);
+      return w;
     }
     if (q < 1.0) return norm_ * (1.0 - kSplineInnerQ2 * q * q + kSplineInnerQ3 * q * q * q);
     if (q < 2.0) {

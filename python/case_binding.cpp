@@ -14,22 +14,15 @@ py::object ToPython(const KeyValue& v) {
 
 namespace {
 
-const char* TypeName(KeyType t) {
-  static const char* kNames[] = {"number", "integer", "boolean", "string"};
-  return kNames[static_cast<int>(t)];
-}
-
 py::dict KeyInfo(const Key& k) {
   py::dict d;
   d["path"] = k.path;
-  d["type"] = TypeName(k.type);
+  d["type"] = KeyTypeName(k.type);
   d["unit"] = k.unit;
   d["default"] = k.DefaultText();
   d["meaning"] = k.meaning;
   d["choices"] = k.choices;
-  d["accepts"] = k.type == KeyType::kNumber || k.type == KeyType::kInteger
-                     ? k.range.Text(k.type == KeyType::kInteger ? "whole number" : "number")
-                     : std::string();
+  d["accepts"] = k.AcceptsText();
   d["live"] = static_cast<bool>(k.live);
   return d;
 }

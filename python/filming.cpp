@@ -38,9 +38,7 @@ FrameRenderer& Simulation::RendererOf(int width, int height) {
 }
 
 View Simulation::ViewOf(const Look& look, std::optional<WorldRect> zoom) const {
-  Case now = case_;
-  now.params = solver_->params();  // the caption says the angles as they are now
-  View view = RecordView(look, now);
+  View view = RecordView(look, Current());  // the caption says the angles as they are now
   if (zoom) {
     CheckZoom(*zoom, *solver_);
     view.zoom = zoom;

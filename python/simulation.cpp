@@ -128,11 +128,15 @@ void Simulation::Set(const std::string& path, double value) {
   ApplyLive(*solver_, *key, value);
 }
 
-py::object Simulation::Get(const std::string& path) const {
-  CheckIdle();
+Case Simulation::Current() const {
   Case now = case_;
   now.params = solver_->params();
-  const std::optional<KeyValue> v = ValueAt(now, path);
+  return now;
+}
+
+py::object Simulation::Get(const std::string& path) const {
+  CheckIdle();
+  const std::optional<KeyValue> v = ValueAt(Current(), path);
   if (!v) throw InputError(path + ": no such key in this case (droplab.keys() lists them)");
   return ToPython(*v);
 }

@@ -65,6 +65,8 @@ class Simulation {
   double last_dt() const { return solver_->last_dt(); }
   int size() const { return solver_->state().size(); }
   const Case& loaded() const { return case_; }
+  // The case as it runs now: as loaded, with the parameters the live keys have changed.
+  Case Current() const;
 
  private:
   // Only time and steps may be read while another Python thread runs the simulation; the rest

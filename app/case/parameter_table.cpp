@@ -115,22 +115,28 @@ void ApplyLive(Solver& solver, const Key& key, double value) {
   solver.SetParams(next);
 }
 
-std::string CaseKeysMarkdown() {
+const char* KeyTypeName(KeyType t) {
   static const char* kTypeNames[] = {"number", "integer", "boolean", "string"};
+  return kTypeNames[static_cast<int>(t)];
+}
+
+std::string Key::AcceptsText() const {
+  std::string accepts;
+  if (type == KeyType::kInteger)
+    accepts = range.Text("whole number");
+  else if (type == KeyType::kNumber && range.Bounded())
+    accepts = range.Text();
+  for (const std::string& c : choices) accepts += (accepts.empty() ? "" : ", ") + ("\"" + c + "\"");
+  return accepts;
+}
+
+std::string CaseKeysMarkdown() {
   std::ostringstream out;
   out << "| key | type | unit | default | accepts | meaning |\n"
          "| --- | --- | --- | --- | --- | --- |\n";
-  for (const Key& k : CaseKeys()) {
-    std::string accepts;
-    if (k.type == KeyType::kInteger)
-      accepts = k.range.Text("whole number");
-    else if (k.type == KeyType::kNumber && k.range.Bounded())
-      accepts = k.range.Text();
-    for (const std::string& c : k.choices)
-      accepts += (accepts.empty() ? "" : ", ") + ("\"" + c + "\"");
-    out << "| `" << k.path << "` | " << kTypeNames[static_cast<int>(k.type)] << " | " << k.unit
-        << " | " << k.DefaultText() << " | " << accepts << " | " << k.meaning << " |\n";
-  }
+  for (const Key& k : CaseKeys())
+    out << "| `" << k.path << "` | " << KeyTypeName(k.type) << " | " << k.unit << " | "
+        << k.DefaultText() << " | " << k.AcceptsText() << " | " << k.meaning << " |\n";
   return out.str();
 }
 

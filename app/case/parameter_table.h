@@ -40,6 +40,7 @@ struct Case {
 };
 
 enum class KeyType { kNumber, kInteger, kBool, kString };
+const char* KeyTypeName(KeyType t);  // "number", "integer", "boolean", "string"
 using KeyValue = std::variant<double, long, bool, std::string>;
 
 // The numbers a key accepts: between min and max, each end open or closed.
@@ -92,7 +93,10 @@ struct Key {
   std::function<bool(const Params&)> shown;
 
   std::string DefaultText() const;  // "required", the default value, or default_text
-  std::string array() const;        // "fill" for "fill[].radius", else ""
+  // What it accepts, as the table says: "a number in (0, 180)", "\"angle\", \"force\"", or ""
+  // for a number of any value, a boolean or a free string.
+  std::string AcceptsText() const;
+  std::string array() const;  // "fill" for "fill[].radius", else ""
 };
 
 const std::vector<Key>& CaseKeys();
