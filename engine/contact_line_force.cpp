@@ -75,6 +75,23 @@ double InterfacePull(const Params& p, const ContactLine& line, const State& s) {
   return p.sigma * cos_sum / weight + below;
 }
 
+// Params::wall_support: the solid carries the surface force's push into it on the line's
+// particles that have sunk below the first layer's level (step 5 of the header). Across the
+// wall only, so the pull along it is unchanged.
+void SupportSunkMembers(const Params& p, const ContactLine& line,
+                        const std::vector<Member>& members, State& s) {
+  const WallFrame f = FrameOf(p, line.side);
+  Vec2 into_wall = Vec2::Zero();
+  into_wall[f.across] = -f.inward;
+  for (const auto& [i, w] : members) {
+    if (f.Distance(s.pos[i]) >= 0.5 * p.dx) continue;
+    const double push = s.accel_surface[i].dot(into_wall);
+    if (!(push > 0)) continue;
+    s.accel[i] -= push * into_wall;
+    s.accel_surface[i] -= push * into_wall;
+  }
+}
+
 }  // namespace
 
 std::vector<ContactLine> FindForcedContactLines(const Params& p, const std::vector<int>& contact,
@@ -107,6 +124,7 @@ void ApplyContactLineForce(const Params& p, const Kernel2D& kernel, double dt,
     if (t.isZero()) continue;
     const std::vector<Member> members = LineMembers(p, kernel, line, s);
     if (members.empty()) continue;
+    if (p.wall_support) SupportSunkMembers(p, line, members, s);
     // The contact point's speed along t: the interface moves with the fluid's velocity normal
     // to it, so the point where it meets the wall moves at (u . nhat) / (nhat . t). The line's
     // particles themselves run faster (the interface rolls down onto the wall), and a friction

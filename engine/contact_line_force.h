@@ -37,6 +37,12 @@
 //    about twice that under a spreading drop: they run along the interface down onto the
 //    wall, which does not move the line). The friction is taken at the step's end speed
 //    (implicitly), so it is stable for any zeta.
+// 5. Params::wall_support (off unless set): at a line's foot the curvature runs to several
+//    times the drop's and its surface force presses the particles there into the wall faster
+//    than their pressure answers; a solid carries that normal load (the part of the interface's
+//    pull across the wall, sigma sin theta, that Young's balance leaves to the substrate). With
+//    it, the members closer to the wall than the first layer's dx / 2 lose the surface force's
+//    component into the wall.
 #include <vector>
 
 #include "contact_lines.h"

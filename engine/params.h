@@ -110,6 +110,9 @@ struct Params {
   // zeta, Pa s: the contact-line force model's friction -zeta U per unit length on a line
   // moving at U along the wall (contact_line_force.h).
   double line_friction = 0;
+  // Whether the wall takes the part of the surface force that presses a contact line's sunk
+  // particles (closer to it than the first layer's dx / 2) into it (contact_line_force.h).
+  bool wall_support = false;
   // Contact-line fluid particles closer than this to the wall surface get the turned normal
   // (wall_adhesion.h); in units of dx. 1 turns the first fluid layer only; METHOD.md turns all
   // within 2h (3 at h = 1.5 dx).

@@ -270,6 +270,11 @@ void SurfaceKeys(std::vector<Key>& k) {
       [](Params& p, double v) { p.line_friction = v; });
   friction.shown = [](const Params& p) { return p.contact_model == ContactModel::kForce; };
   add(friction);
+  add(BoolKey("surface.wall_support",
+              "true lets the wall carry the surface force's push into it on a contact line's "
+              "particles closer to it than dx / 2 (surface.contact_model = \"force\" only; "
+              "README, Contact lines)",
+              [](Case& c) -> bool& { return c.params.wall_support; }));
   add(PhaseKey("surface.main_phase",
                "the phase with colour 1; contact angles are measured through it",
                [](Case& c, int) -> int& { return c.params.main_phase; }));

@@ -77,6 +77,13 @@ void FrictionNeedsTheForceModel(Case& c, const RuleContext& f) {
            "too");
 }
 
+void WallSupportNeedsTheForceModel(Case& c, const RuleContext& f) {
+  if (c.params.wall_support && c.params.contact_model != ContactModel::kForce)
+    f.Fail("surface.wall_support", "surface.wall_support",
+           "acts on contact lines moved by forces only: set surface.contact_model = \"force\" "
+           "too");
+}
+
 void BuoyancyNeedsAClosedBox(Case& c, const RuleContext& f) {
   const Params& p = c.params;
   if (p.gravity_form != GravityForm::kBuoyancy) return;
@@ -212,6 +219,10 @@ const std::vector<KeyRule>& KeyRules() {
        RampRunsForward},
       {"`surface.line_friction`, `surface.contact_model`",
        "line friction acts under the contact-line force model only", FrictionNeedsTheForceModel},
+      {"`surface.wall_support`, `surface.contact_model`",
+       "the wall's support of a line's sunk particles acts under the contact-line force model "
+       "only",
+       WallSupportNeedsTheForceModel},
       {"`gravity.form`, `walls.*`, `domain.periodic_*`",
        "the buoyancy form needs a closed box (every side a wall or periodic)",
        BuoyancyNeedsAClosedBox},

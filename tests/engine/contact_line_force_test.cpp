@@ -1,7 +1,8 @@
 // The contact-line force's law (engine/contact_line_force.h) on a line laid out by hand: the
 // unbalanced Young force sigma (cos theta_s - cos theta_d) with a closed window, the line
 // friction taken at the step's end speed of the contact point, and the window as a static
-// friction that holds a line up to its cap and gives exactly the cap beyond it.
+// friction that holds a line up to its cap and gives exactly the cap beyond it; the wall's
+// support of the line's sunk particles.
 #include "engine/contact_line_force.h"
 
 #include <gtest/gtest.h>
@@ -159,6 +160,32 @@ TEST(ContactLineForce, TheWindowHoldsUpToItsCapAndGivesTheCapBeyond) {
     double net = 0;
     for (int i = 0; i < 6; ++i) net += l.s.mass[i] * l.s.accel[i].x();
     EXPECT_LT(net, 0);  // still pushed along -x: the line advances
+  }
+}
+
+// surface.wall_support: the surface force's push into the wall is taken off the line's
+// particles closer to it than dx / 2, and only there; a pull away from it and the components
+// along it are left alone.
+TEST(ContactLineForce, TheWallCarriesThePushOnTheLinesSunkParticles) {
+  for (const bool support : {false, true}) {
+    Line l = MakeLine(60, 60);  // no Young force: only the support changes accel
+    l.p.wall_support = support;
+    l.s.pos[0].y() = 0.3 * kDx;  // sunk, pressed in
+    l.s.pos[1].y() = 0.2 * kDx;  // sunk, pulled out
+    const double a = 1e5;
+    for (int i = 0; i < 6; ++i) {
+      l.s.accel_surface[i] = Vec2(0.5 * a, i == 1 ? a : -a);
+      l.s.accel[i] = l.s.accel_surface[i] + Vec2(0, -10.0);
+    }
+    const State before = l.s;
+    std::vector<ContactLine> lines = {l.line};
+    ApplyContactLineForce(l.p, Kernel2D(l.p.h()), 0, lines, l.s);
+    for (int i = 0; i < 6; ++i) {
+      const bool carried = support && i == 0;
+      EXPECT_DOUBLE_EQ(l.s.accel_surface[i].y(), carried ? 0 : before.accel_surface[i].y()) << i;
+      EXPECT_DOUBLE_EQ(l.s.accel[i].y(), carried ? -10.0 : before.accel[i].y()) << i;
+      EXPECT_NEAR(l.s.accel[i].x(), before.accel[i].x(), 1e-9 * a) << i;
+    }
   }
 }
 
