@@ -60,8 +60,15 @@ double InterfacePull(const Params& p, const ContactLine& line, const State& s) {
     const Vec2& x = s.pos[i];
     const Vec2& n = s.normal[i];
     const double mag = n.norm();
-    // This line's side of the interface only (a small drop's other end is near).
-    if (std::abs(x[a] - mid) > 16 * dx || n.dot(line.normal) < 0.5 * mag) continue;
+    // This line's side of the interface only: within 60 degrees of the line's normal, and
+    // facing along the wall the way it does. A small drop's other end is near, and where the
+    // interface meets the wall steeply (150 degrees) its normals lie within 60 degrees of this
+    // end's too; their pull along the wall is this end's mirrored, and counted here it cancelled
+    // this end's (a 150 degree drop at the paper's resolution, 12 spacings wide, then stopped at
+    // 166 degrees).
+    if (std::abs(x[a] - mid) > 16 * dx || n.dot(line.normal) < 0.5 * mag ||
+        n.dot(line.advancing) * line.normal.dot(line.advancing) <= 0)
+      continue;
     const double d = f.Distance(x);
     if (d < cut) below += s.mass[i] * s.accel_surface[i].dot(line.advancing);
     // The angle at the cut's own height: read a spacing higher, it is kappa dx off, and the
