@@ -52,8 +52,8 @@ double InterfacePull(const Params& p, const ContactLine& line, const State& s) {
   const int a = f.along();
   const double dx = p.dx, cut = 2 * p.h() + 2 * dx;
   const double mid = 0.5 * (line.lo + line.hi);
-  Vec2 into_wall = Vec2::Zero();
-  into_wall[f.across] = -f.inward;
+  const Vec2 into_wall = f.IntoWall();
+  const double facing = line.normal.dot(line.advancing);  // its sign: which way the line faces
   double below = 0, cos_sum = 0, weight = 0;
   for (int i = 0; i < s.n_fluid; ++i) {
     if (!s.reliable[i]) continue;
@@ -67,7 +67,7 @@ double InterfacePull(const Params& p, const ContactLine& line, const State& s) {
     // this end's (a 150 degree drop at the paper's resolution, 12 spacings wide, then stopped at
     // 166 degrees).
     if (std::abs(x[a] - mid) > 16 * dx || n.dot(line.normal) < 0.5 * mag ||
-        n.dot(line.advancing) * line.normal.dot(line.advancing) <= 0)
+        n.dot(line.advancing) * facing <= 0)
       continue;
     const double d = f.Distance(x);
     if (d < cut) below += s.mass[i] * s.accel_surface[i].dot(line.advancing);
@@ -88,8 +88,7 @@ double InterfacePull(const Params& p, const ContactLine& line, const State& s) {
 void SupportSunkMembers(const Params& p, const ContactLine& line,
                         const std::vector<Member>& members, State& s) {
   const WallFrame f = FrameOf(p, line.side);
-  Vec2 into_wall = Vec2::Zero();
-  into_wall[f.across] = -f.inward;
+  const Vec2 into_wall = f.IntoWall();
   for (const auto& [i, w] : members) {
     if (f.Distance(s.pos[i]) >= 0.5 * p.dx) continue;
     const double push = s.accel_surface[i].dot(into_wall);

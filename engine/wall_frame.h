@@ -19,6 +19,11 @@ struct WallFrame {
     return inward > 0 ? q[across] < surface + d : q[across] > surface - d;
   }
   double U(const Vec2& q) const { return rightward * q[along()]; }  // "left" is smaller
+  Vec2 IntoWall() const {  // unit, across the wall, out of the fluid
+    Vec2 v = Vec2::Zero();
+    v[across] = -inward;
+    return v;
+  }
   Vec2 At(double along_coord, double across_coord) const {
     Vec2 q;
     q[along()] = along_coord;

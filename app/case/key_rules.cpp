@@ -70,18 +70,20 @@ void RampRunsForward(Case& c, const RuleContext& f) {
                " s)");
 }
 
-void FrictionNeedsTheForceModel(Case& c, const RuleContext& f) {
-  if (c.params.line_friction > 0 && c.params.contact_model != ContactModel::kForce)
-    f.Fail("surface.line_friction", "surface.line_friction",
+// A key of the contact-line force model set under another model.
+void ForceModelOnly(const Case& c, const RuleContext& f, bool set, const char* key) {
+  if (set && c.params.contact_model != ContactModel::kForce)
+    f.Fail(key, key,
            "acts on contact lines moved by forces only: set surface.contact_model = \"force\" "
            "too");
 }
 
+void FrictionNeedsTheForceModel(Case& c, const RuleContext& f) {
+  ForceModelOnly(c, f, c.params.line_friction > 0, "surface.line_friction");
+}
+
 void WallSupportNeedsTheForceModel(Case& c, const RuleContext& f) {
-  if (c.params.wall_support && c.params.contact_model != ContactModel::kForce)
-    f.Fail("surface.wall_support", "surface.wall_support",
-           "acts on contact lines moved by forces only: set surface.contact_model = \"force\" "
-           "too");
+  ForceModelOnly(c, f, c.params.wall_support, "surface.wall_support");
 }
 
 void BuoyancyNeedsAClosedBox(Case& c, const RuleContext& f) {
