@@ -100,6 +100,9 @@ struct Params {
   Vec2 domain_min = Vec2::Zero(), domain_max = Vec2::Zero();  // the fluid box, walls outside it
   std::array<bool, 2> periodic = {false, false};
   std::array<WallSpec, 4> walls;
+  // Whether a fluid particle whose centre crosses a wall's surface is put back on it, its
+  // velocity into the wall taken off (wall_boundary.h, KeepOutOfWalls).
+  bool impermeable_walls = false;
 
   std::vector<Phase> phases;
   int main_phase = 0;  // colour 1; every other phase has colour 0

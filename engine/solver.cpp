@@ -221,6 +221,7 @@ std::optional<std::string> Solver::Step(double stop) {
     } else {
       s.pos[i] += dt * s.vel[i];
     }
+    if (params_.impermeable_walls) KeepOutOfWalls(params_, s.pos[i], s.vel[i]);
     for (int a = 0; a < 2; ++a) {
       if (!params_.periodic[a]) continue;
       const double lo = params_.domain_min[a];

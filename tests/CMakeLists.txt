@@ -35,6 +35,7 @@ droplab_test(engine_unit_tests engine/kernel_test.cpp engine/cspm_test.cpp engin
   engine/spreading_law_test.cpp
   LIBS droplab_case droplab_engine)
 droplab_test(engine_interface_tests engine/curvature_test.cpp engine/still_fluid_test.cpp
+  engine/impermeable_walls_test.cpp
   LIBS droplab_case droplab_engine)
 droplab_test(engine_case_tests engine/tank_test.cpp engine/wetting_test.cpp engine/shear_test.cpp
   engine/free_drop_test.cpp engine/hysteresis_test.cpp engine/body_force_test.cpp

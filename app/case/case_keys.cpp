@@ -336,6 +336,12 @@ void WallKeys(std::vector<Key>& k) {
       add(window);
     }
   }
+  add(BoolKey("walls.impermeable",
+              "true puts a fluid particle whose centre crosses a wall's surface back on it and "
+              "takes off its velocity into the wall; false leaves the wall particles' pressure "
+              "alone to keep fluid out, and a particle that reaches the first wall layer stops "
+              "the run (README, Contact lines)",
+              [](Case& c) -> bool& { return c.params.impermeable_walls; }));
 }
 
 // The regions the lattice is filled with.
