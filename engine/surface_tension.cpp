@@ -25,15 +25,26 @@ void ColourNormals(const Params& p, const PairList& pairs, const Kinematics& kin
   const int n = walls ? kin.size() : kin.n_fluid;
   const double threshold = 0.01 / p.h();
   ForEachParticle(pairs, 0, n, [&](int i) {
+    // Where every neighbour has this particle's cbar (most of the fluid, away from the
+    // interface), b is exactly zero and so is the gradient: M is not needed.
+    const double c_i = itf.cbar[i];
+    int k = pairs.begin(i);
+    while (k < pairs.end(i) && itf.cbar[pairs.j[k]] == c_i) ++k;
+    if (k == pairs.end(i)) {
+      itf.normal[i] = Vec2::Zero();
+      itf.reliable[i] = false;
+      itf.unit_normal[i] = Vec2::Zero();
+      return;
+    }
     Mat2 M = Mat2::Zero();
     Vec2 b = Vec2::Zero();
-    for (int k = pairs.begin(i); k < pairs.end(i); ++k) {
+    for (k = pairs.begin(i); k < pairs.end(i); ++k) {
       const int j = pairs.j[k];
       const double v = kin.volume[j];
       const Vec2 x = pairs.xij(kin, i, k);
       const Vec2 g = pairs.f[k] * x;
       M.noalias() -= v * x * g.transpose();
-      b += v * (itf.cbar[j] - itf.cbar[i]) * g;
+      b += v * (itf.cbar[j] - c_i) * g;
     }
     const Vec2 g = CspmGradient(M, b);
     const double mag = g.norm();
