@@ -3,6 +3,10 @@
 // alone.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <optional>
+#include <string>
+
 #include "engine/setup.h"
 #include "engine/solver.h"
 #include "engine/wall_boundary.h"
@@ -69,6 +73,7 @@ std::optional<std::string> ThrowAtTheFloor(bool impermeable) {
   int k = -1;
   for (int i = 0; i < s.n_fluid; ++i)
     if (s.pos[i].y() < p.dx && std::abs(s.pos[i].x() - 0.05e-3) < 0.5 * p.dx) k = i;
+  if (k < 0) return "no first-layer particle under the box's middle";
   s.vel[k] = Vec2(0.0, -8.0);
   Solver solver(p, s);
   while (solver.state().time < 2e-6) {
