@@ -85,7 +85,8 @@ enum class SurfaceForceKind { kCsf, kStress };
 // How contact lines meet the wall: kAngle imposes the static angle (normals turned to it, the
 // wall colour continuing the interface at it, a window pinning lines kinematically:
 // wall_adhesion.h, contact_hysteresis.h), as the paper does; kForce moves them by the unbalanced
-// Young force, line friction and a static friction within the window (contact_line_force.h).
+// Young force, line friction and a static friction within the window (contact_line_force.h),
+// the default: it meets more of the checks of README, Contact lines.
 enum class ContactModel { kAngle, kForce };
 
 // How a body force enters (momentum.h): kFull puts g on every particle and its hydrostatic
@@ -101,15 +102,17 @@ struct Params {
   std::array<bool, 2> periodic = {false, false};
   std::array<WallSpec, 4> walls;
   // Whether a fluid particle whose centre crosses a wall's surface is put back on it, its
-  // velocity into the wall taken off (wall_boundary.h, KeepOutOfWalls).
-  bool impermeable_walls = false;
+  // velocity into the wall taken off (wall_boundary.h, KeepOutOfWalls). On by default: the wall
+  // particles' pressure alone lets a particle in tension beside a moving line into the wall
+  // (README, Contact lines); false is the paper's.
+  bool impermeable_walls = true;
 
   std::vector<Phase> phases;
   int main_phase = 0;  // colour 1; every other phase has colour 0
   double sigma = 0;    // interfacial tension, N/m
   WallColourRule wall_colour = WallColourRule::kAlongContactAngle;
   SurfaceForceKind surface_force = SurfaceForceKind::kCsf;
-  ContactModel contact_model = ContactModel::kAngle;
+  ContactModel contact_model = ContactModel::kForce;
   // zeta, Pa s: the contact-line force model's friction -zeta U per unit length on a line
   // moving at U along the wall (contact_line_force.h).
   double line_friction = 0;

@@ -253,9 +253,9 @@ void SurfaceKeys(std::vector<Key>& k) {
       [](Case& c, int) -> SurfaceForceKind& { return c.params.surface_force; }));
   add(ChoiceKey<ContactModel>(
       "surface.contact_model", N::kOptional, {"angle", "force"},
-      "how contact lines meet the walls: \"angle\" imposes the contact angle on the normals and "
-      "the wall colour, a window pinning lines (the paper); \"force\" moves them by the "
-      "unbalanced Young force, surface.line_friction and a static friction within the window "
+      "how contact lines meet the walls: \"force\" moves them by the unbalanced Young force, "
+      "surface.line_friction and a static friction within the window; \"angle\" imposes the "
+      "contact angle on the normals and the wall colour, a window pinning lines (the paper) "
       "(README, Contact lines)",
       [](Case& c, int) -> ContactModel& { return c.params.contact_model; }));
   // Live, for a class to slow a spreading line down and speed it up again (README, Contact
@@ -338,9 +338,9 @@ void WallKeys(std::vector<Key>& k) {
   }
   add(BoolKey("walls.impermeable",
               "true puts a fluid particle whose centre crosses a wall's surface back on it and "
-              "takes off its velocity into the wall; false leaves the wall particles' pressure "
-              "alone to keep fluid out, and a particle that reaches the first wall layer stops "
-              "the run (README, Contact lines)",
+              "takes off its velocity into the wall; false (the paper) leaves the wall "
+              "particles' pressure alone to keep fluid out, and a particle that reaches the "
+              "first wall layer stops the run (README, Contact lines)",
               [](Case& c) -> bool& { return c.params.impermeable_walls; }));
 }
 

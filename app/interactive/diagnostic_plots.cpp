@@ -26,9 +26,10 @@ void DiagnosticPlots::Add(double time, long long step, const Diagnostics& measur
   last_step_ = step;
   if (names_.empty()) {
     // The case's shape measures: wall rise and centre level, or contact length, angles and
-    // height; the energies and errors that follow them are for the series file.
+    // height; the contact lines' own angles, speeds and forces, the energies and errors that
+    // follow them are for the series file.
     for (const std::string& n : measured.names) {
-      if (n == "kinetic_energy" || n == "centroid_x") break;
+      if (n == "kinetic_energy" || n == "centroid_x" || n.starts_with("line_")) break;
       names_.push_back(n);
     }
     values_.assign(names_.size(), {});

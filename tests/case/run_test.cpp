@@ -90,9 +90,13 @@ TEST(Run, RestartContinuesBitForBit) {
                        (first / "state.csv").string()),
             0);
   EXPECT_EQ(Slurp(whole / "state.csv"), Slurp(second / "state.csv"));
-  const std::string state = Slurp(whole / "state.csv");
-  EXPECT_EQ(std::count(state.begin(), state.end(), '\n'),
-            4 + 5100);  // 3 comment lines, header, rows
+  // Three comment lines and the wall particles' stored angles (the contact-line force's, one
+  // "# wall_angle" line each), then the header and one row a particle.
+  std::istringstream state(Slurp(whole / "state.csv"));
+  int comments = 0, rows = 0;
+  for (std::string line; std::getline(state, line);) ++(line.starts_with("#") ? comments : rows);
+  EXPECT_GE(comments, 3);
+  EXPECT_EQ(rows, 1 + 5100);
 }
 
 // The contact lines read the last step's curvature and their wall particles keep the last

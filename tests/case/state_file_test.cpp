@@ -72,6 +72,7 @@ TEST(StateFile, ReadsVersion2WithCurvatureAndWallAngles) {
   const std::string angle = "# wall_angle " + std::to_string(k) + " 0.25 0.96824583655185426\n";
   EXPECT_EQ(ReadV2(p, "", row).curvature[0], 250.0);
   // The stored angle is taken only where this case's lines set the angles.
+  p.contact_model = ContactModel::kAngle;
   EXPECT_EQ(ReadV2(p, angle, row).wall_cos[k], walls.wall_cos[k]);
   p.contact_model = ContactModel::kForce;
   EXPECT_EQ(ReadV2(p, angle, row).wall_cos[k], 0.25);

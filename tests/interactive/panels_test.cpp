@@ -76,9 +76,9 @@ TEST(Panels, ParameterSlidersComeFromTheTable) {
     EXPECT_TRUE(k.range.Contains(widget.min / widget.scale)) << k.range.Text();
     EXPECT_TRUE(k.range.Contains(widget.max / widget.scale)) << k.range.Text();
   }
-  // contact angle, advancing and receding angles, surface tension, body force along the floor,
-  // shear peak, damping, spacing
-  EXPECT_EQ(sliders, 8);
+  // contact angle, advancing and receding angles, surface tension, line friction, body force
+  // along the floor, shear peak, damping, spacing
+  EXPECT_EQ(sliders, 9);
 }
 
 // A tank whose side walls differ from its floor gets sliders per wall, each starting at that
@@ -146,6 +146,20 @@ TEST(Panels, EveryCaseFitsTheFrame) {
   }
 }
 
+// The Plots panel shows a case's shape measures (a tank's rises and level, a drop's contact
+// length, angles and height), not the contact lines' angles, speeds and forces that the
+// force model adds after them to the series.
+TEST(Panels, PlotsShowTheShapeMeasuresOnly) {
+  const Case tank = LoadCase(test::CasePath("tank"));
+  ASSERT_EQ(tank.params.contact_model, ContactModel::kForce);
+  EngineThread engine(tank, /*start_paused=*/true);
+  std::vector<std::string> plots;
+  for (const auto& [label, w] : DrawnWidgets(tank, engine))
+    if (label.ends_with(" plot")) plots.push_back(label);
+  EXPECT_EQ(plots,
+            (std::vector<std::string>{"level_centre plot", "rise_left plot", "rise_right plot"}));
+}
+
 // The body force slider moves the component along the drop's wall only: gravity.x for a drop on
 // the floor, gravity.y for one on a side wall.
 TEST(Panels, TheBodyForceSliderActsAlongTheDropsWall) {
@@ -165,7 +179,8 @@ TEST(Panels, TheBodyForceSliderActsAlongTheDropsWall) {
   EXPECT_TRUE(y->shown(side.params));
 }
 
-// A key made live by its table entry alone: the line friction, a slider for force-model cases.
+// A key made live by its table entry alone: the line friction, a slider for force-model cases
+// (the default) and not for the angle model's.
 TEST(Panels, LineFrictionIsALiveSliderOfTheForceModel) {
   const Case forced = LoadCase(test::CasePath("wetting"), {"surface.contact_model=force"});
   EngineThread engine(forced, /*start_paused=*/true);
@@ -176,7 +191,7 @@ TEST(Panels, LineFrictionIsALiveSliderOfTheForceModel) {
   engine.WaitIdle();
   EXPECT_EQ(engine.CurrentParams().line_friction, 0.3);
 
-  const Case angle = LoadCase(test::CasePath("wetting"));
+  const Case angle = LoadCase(test::CasePath("wetting"), {"surface.contact_model=angle"});
   EngineThread angle_engine(angle, /*start_paused=*/true);
   EXPECT_EQ(DrawnWidgets(angle, angle_engine).count("Line friction"), 0u);
 }
