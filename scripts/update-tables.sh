@@ -98,17 +98,30 @@ else
     t && !/^\|/ { flush(); for (k = 1; k <= count[t]; ++k) done[t, order[t, k]] = 1 }
     { print }
     END { flush() }' out/validate/rows.md out/validate/tables.md > out/validate/tables.md.new
-  mv out/validate/tables.md.new out/validate/tables.md
-  awk -v rows="$rows" -v today="$(date -u +%Y-%m-%d)" '
+  # Rows of runs the validation files no longer declare (a variant taken out or renamed) go.
+  known=$(build/app/droplab validate --list | awk -F' [|] ' 'NR > 2 { sub(/^[|] /, "", $1); printf "%s ", $1 }')
+  awk -F'|' -v known="$known" '
+    BEGIN { n = split(known, w, " "); for (k = 1; k <= n; ++k) listed[w[k]] = 1 }
+    function trim(x) { gsub(/^ +| +$/, "", x); return x }
+    /^\| run \|/ { t = 1; print; next }
+    t && /^\| / && !/^\| ---/ && !(trim($2) in listed) { next }
+    { print }' out/validate/tables.md.new > out/validate/tables.md
+  rm out/validate/tables.md.new
+  awk -v rows="$rows" -v known="$known" -v today="$(date -u +%Y-%m-%d)" '
     # The line says when each row was last made: "Measured on MACHINE, DATE", then "; the rows
     # of RUN... on DATE" by date, each run once, at the date it was last made.
+    BEGIN { n = split(known, kw, " "); for (k = 1; k <= n; ++k) listed[kw[k]] = 1 }
     { line = line $0 }
     END {
       sub(/[;,] by `scripts.*$/, "", line)
       n = split(line, seg, "; the rows of ")
       for (k = 2; k <= n; ++k) {
         m = split(seg[k], w, " ")
-        for (i = 1; i <= m - 2; ++i) { if (!(w[i] in date)) order[++count] = w[i]; date[w[i]] = w[m] }
+        for (i = 1; i <= m - 2; ++i) {
+          if (!(w[i] in listed)) continue
+          if (!(w[i] in date)) order[++count] = w[i]
+          date[w[i]] = w[m]
+        }
       }
       m = split(rows, w, " ")
       for (i = 1; i <= m; ++i) { if (!(w[i] in date)) order[++count] = w[i]; date[w[i]] = today }
@@ -247,18 +260,24 @@ fi
 if want hysteresis; then
 h=out/hysteresis
 rm -rf "$h" && mkdir -p "$h"
-build/app/droplab run cases/wetting.toml --set damping.rate=1e4 --out "$h/floor_60" --quiet > /dev/null
+# Each model's keys stated, so that a default does not move a row: the angle model with the
+# paper's walls, the force model with impermeable ones (README, Contact lines).
+angle=(--set surface.contact_model=angle --set walls.impermeable=false)
+force=(--set surface.contact_model=force --set walls.impermeable=true)
+build/app/droplab run cases/wetting.toml --set damping.rate=1e4 "${angle[@]}" --out "$h/floor_60" \
+  --quiet > /dev/null
 oil=$(sed -n 's/.*"oil": \([0-9]*\).*/\1/p' "$h/floor_60/summary.json")
 g_star=$(awk -v n="$oil" 'BEGIN { pi = atan2(0, -1); c = pi / 180
   printf "%.6g", 0.050475 * (cos(40 * c) - cos(70 * c)) / (181 * n * 25e-12) }')
 ratio_of() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", a / b }'; }
 low=$(awk -v g="$g_star" 'BEGIN { printf "%.6g", 0.8 * g }')
 high=$(awk -v g="$g_star" 'BEGIN { printf "%.6g", 2 * g }')
-build/app/droplab run cases/wetting.toml --set damping.rate=1e4 --set surface.contact_model=force \
+build/app/droplab run cases/wetting.toml --set damping.rate=1e4 "${force[@]}" \
   --out "$h/floor_60_force" --quiet > /dev/null
-build/app/droplab run cases/shear_hysteresis.toml --set time.end=0.265e-3 --out "$h/shear_start" --quiet > /dev/null
-build/app/droplab run cases/shear_hysteresis.toml --set time.end=0.265e-3 \
-  --set surface.contact_model=force --out "$h/shear_start_force" --quiet > /dev/null
+build/app/droplab run cases/shear_hysteresis.toml --set time.end=0.265e-3 "${angle[@]}" \
+  --out "$h/shear_start" --quiet > /dev/null
+build/app/droplab run cases/shear_hysteresis.toml --set time.end=0.265e-3 "${force[@]}" \
+  --out "$h/shear_start_force" --quiet > /dev/null
 # bisect NAME ARG...: scripts/bisect-threshold.sh ARG... into $h/NAME, its lines also in
 # $h/NAME.txt; sets lo and hi (the bracket) and seconds (the bisection's wall time).
 bisect() {
@@ -269,19 +288,21 @@ bisect() {
   seconds=$(( $(date +%s) - t0 ))
   read -r _ lo hi < <(grep '^bracket' "$h/$name.txt")
 }
-bisect incline cases/incline.toml gravity.x "$low" "$high" 1.05 "$h/floor_60/state.csv" 1e-3
+bisect incline cases/incline.toml gravity.x "$low" "$high" 1.05 "$h/floor_60/state.csv" 1e-3 \
+  "${angle[@]}"
 g_lo=$lo g_hi=$hi incline_s=$seconds
 bisect incline_force cases/incline.toml gravity.x "$(awk -v g="$g_star" 'BEGIN { printf "%.6g", 0.9 * g }')" \
   "$(awk -v g="$g_star" 'BEGIN { printf "%.6g", 1.1 * g }')" 1.05 "$h/floor_60_force/state.csv" \
-  2e-3 --set surface.contact_model=force --set damping.until=0.6e-3
+  2e-3 "${force[@]}" --set damping.until=0.6e-3
 gf_lo=$lo gf_hi=$hi incline_force_s=$seconds
 # The shear drive's trials run 1.4 ms, long enough for the flow to reach the drop and for the
 # drop to stop or slide on (README, Contact lines); the formula is the lubrication estimate.
 u_star=$(scripts/shear-drag-estimate.py cases/shear_hysteresis.toml | sed -n 's/^U\* = \([0-9.]*\) m\/s.*/\1/p')
-bisect shear cases/shear_hysteresis.toml events.0.peak_speed 0.3 1.32 1.1 "$h/shear_start/state.csv" 1.4e-3
+bisect shear cases/shear_hysteresis.toml events.0.peak_speed 0.3 1.32 1.1 "$h/shear_start/state.csv" 1.4e-3 \
+  "${angle[@]}"
 v_lo=$lo v_hi=$hi shear_s=$seconds
 bisect shear_force cases/shear_hysteresis.toml events.0.peak_speed 0.6 1.32 1.1 \
-  "$h/shear_start_force/state.csv" 1.4e-3 --set surface.contact_model=force
+  "$h/shear_start_force/state.csv" 1.4e-3 "${force[@]}"
 vf_lo=$lo vf_hi=$hi shear_force_s=$seconds
 {
   echo "Measured on $machine, $(date -u +%Y-%m-%d), by \`scripts/update-tables.sh\`"
@@ -376,8 +397,9 @@ if want time_to_answer; then
     cmake -S out/speed-base/src -B out/speed-base/build -DCMAKE_BUILD_TYPE=Release >/dev/null
     cmake --build out/speed-base/build -j "$(nproc)" --target droplab >/dev/null
   fi
-  answer() {  # answer BINARY CASES-DIR NAME THREADS: wall seconds of the whole command
+  answer() {  # answer BINARY CASES-DIR NAME THREADS [--set K=V]...: wall seconds of the whole command
     local bin=$1 cases=$2 name=$3 threads=$4 t0 t1
+    shift 4
     local -a run
     case $name in
       wetting) run=("$cases/wetting.toml" --set time.end=2e-3) ;;
@@ -387,17 +409,19 @@ if want time_to_answer; then
       shear) run=("$cases/shear.toml") ;;
     esac
     t0=$(date +%s.%N)
-    "$bin" run "${run[@]}" --quiet --threads "$threads" --out "out/time_to_answer/$name" >/dev/null
+    "$bin" run "${run[@]}" "$@" --quiet --threads "$threads" --out "out/time_to_answer/$name" >/dev/null
     t1=$(date +%s.%N)
     awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.1f", b - a }'
   }
   {
     echo "Measured on $machine, $(date -u +%Y-%m-%d), by \`scripts/update-tables.sh\`: wall seconds of"
     echo "the whole \`droplab run\`, by this commit and by $base (the commit before the speed work,"
-    echo "issue 14), one after the other."
+    echo "issue 14), one after the other. Before is the angle model, the default then; now, the"
+    echo "defaults (the force model with impermeable walls) and the paper's model as before"
+    echo "(\`surface.contact_model = \"angle\"\`, \`walls.impermeable = false\`)."
     echo
-    echo "| run | simulated | before, 1 thread | now, 1 thread | before, 2 threads | now, 2 threads |"
-    echo "| --- | --- | --- | --- | --- | --- |"
+    echo "| run | simulated | before, 1 thread | now, 1 thread | now, angle model, 1 thread | before, 2 threads | now, 2 threads | now, angle model, 2 threads |"
+    echo "| --- | --- | --- | --- | --- | --- | --- | --- |"
     for name in wetting tank shear; do
       case $name in
         wetting) label="wetting, undamped (\`--set time.end=2e-3\`)"; span="2 ms" ;;
@@ -408,6 +432,8 @@ if want time_to_answer; then
       for threads in 1 2; do
         row="$row | $(answer out/speed-base/build/app/droplab out/speed-base/src/cases "$name" "$threads")"
         row="$row | $(answer build/app/droplab cases "$name" "$threads")"
+        row="$row | $(answer build/app/droplab cases "$name" "$threads" \
+          --set surface.contact_model=angle --set walls.impermeable=false)"
       done
       echo "$row |"
     done
