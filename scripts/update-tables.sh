@@ -504,11 +504,17 @@ if want window; then
   echo
   echo "| style | frames/s | engine steps/s |"
   echo "| --- | --- | --- |"
+  # A window that does not come up (Xvfb sometimes fails to start when the last one has only
+  # just gone) is tried again, up to three times, so that no style's row goes missing.
   for k in 1 2 3; do
     for style in particles smooth; do
-      xvfb-run -a -s "-screen 0 1280x800x24" timeout -s INT 15 build/app/droplab gui \
-        cases/wetting.toml --play --style "$style" --set time.end=1 2>&1 |
-        sed -n "s/.*: \([0-9.]*\) frames\/s, \([0-9]*\) steps\/s$/$style \1 \2/p" || true
+      for try in 1 2 3; do
+        line=$(xvfb-run -a -s "-screen 0 1280x800x24" timeout -s INT 15 build/app/droplab gui \
+          cases/wetting.toml --play --style "$style" --set time.end=1 2>&1 |
+          sed -n "s/.*: \([0-9.]*\) frames\/s, \([0-9]*\) steps\/s$/$style \1 \2/p" || true)
+        [[ -n $line ]] && { echo "$line"; break; }
+        echo "update-tables.sh: the $style window gave no figures (try $try of 3)" >&2
+      done
     done
   done | sort -k1,1 -k3,3gr | awk '!seen[$1]++ { printf "| %s | %.1f | %d |\n", $1, $2, $3 }'
 } | replace README.md window
