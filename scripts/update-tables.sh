@@ -62,6 +62,11 @@ replace() {  # replace FILE NAME < new-content
 if want keys; then build/app/droplab keys | replace cases/README.md keys; fi
 
 machine="$(lscpu | sed -n 's/^Model name: *//p' | head -n1), $(nproc) cores"
+# Each contact model's keys stated where a table runs both, so that a default does not move a
+# row: the angle model with the paper's walls, the force model with impermeable ones (README,
+# Contact lines).
+angle=(--set surface.contact_model=angle --set walls.impermeable=false)
+force=(--set surface.contact_model=force --set walls.impermeable=true)
 if want accuracy; then
 mkdir -p out/validate
 # A run that blows up is a row of the table that says so (validate then exits 1): the table is
@@ -260,10 +265,6 @@ fi
 if want hysteresis; then
 h=out/hysteresis
 rm -rf "$h" && mkdir -p "$h"
-# Each model's keys stated, so that a default does not move a row: the angle model with the
-# paper's walls, the force model with impermeable ones (README, Contact lines).
-angle=(--set surface.contact_model=angle --set walls.impermeable=false)
-force=(--set surface.contact_model=force --set walls.impermeable=true)
 build/app/droplab run cases/wetting.toml --set damping.rate=1e4 "${angle[@]}" --out "$h/floor_60" \
   --quiet > /dev/null
 oil=$(sed -n 's/.*"oil": \([0-9]*\).*/\1/p' "$h/floor_60/summary.json")
@@ -432,8 +433,7 @@ if want time_to_answer; then
       for threads in 1 2; do
         row="$row | $(answer out/speed-base/build/app/droplab out/speed-base/src/cases "$name" "$threads")"
         row="$row | $(answer build/app/droplab cases "$name" "$threads")"
-        row="$row | $(answer build/app/droplab cases "$name" "$threads" \
-          --set surface.contact_model=angle --set walls.impermeable=false)"
+        row="$row | $(answer build/app/droplab cases "$name" "$threads" "${angle[@]}")"
       done
       echo "$row |"
     done
